@@ -1,0 +1,136 @@
+//! Typed errors. Every constructor and every integration returns `Result`; a bad value is
+//! reported by name, with what was given and what would be valid, never as a NaN or a panic.
+
+use std::fmt;
+
+/// Everything that can go wrong in this crate.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// A quantity that must be a finite number is NaN or infinite.
+    NonFinite {
+        /// What the value is, with its unit, e.g. `"m1 (mass of the first body, kg)"`.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity that must be positive is zero or negative.
+    NonPositive {
+        /// What the value is, with its unit.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity is finite but outside the range this crate accepts.
+    OutOfRange {
+        /// What the value is, with its unit.
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, in words.
+        valid: &'static str,
+    },
+    /// A Cartesian position of m1 that is not on the sphere |u| = r1.
+    OffSphere {
+        /// |u| as given, m.
+        distance: f64,
+        /// The sphere's radius r1, m.
+        r1: f64,
+    },
+    /// A Cartesian velocity of m1 that is not tangent to the sphere (u·v ≠ 0).
+    NotTangent {
+        /// The radial component u·v/|u| of the velocity given, m/s.
+        radial_velocity: f64,
+        /// The speed |v| given, m/s.
+        speed: f64,
+    },
+    /// The spherical coordinates are singular at the poles θ = 0 and θ = π: φ is undefined
+    /// there and the equations of motion (F.5.7) contain cot θ.
+    AtPole {
+        /// The polar angle at which the spherical form was asked to work, rad.
+        theta: f64,
+    },
+    /// The adaptive integrator would need a step smaller than the rounding of t.
+    StepSizeUnderflow {
+        /// Time reached, s.
+        t: f64,
+        /// The step size that was too small, s.
+        step: f64,
+    },
+    /// The integrator reached its step budget before the end time.
+    TooManySteps {
+        /// Time reached, s.
+        t: f64,
+        /// The budget, in accepted plus rejected steps.
+        max_steps: usize,
+    },
+    /// The right-hand side returned NaN or infinity.
+    NonFiniteDerivative {
+        /// Time of the failing evaluation, s.
+        t: f64,
+    },
+}
+
+/// Shorthand used throughout the crate.
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite { quantity, value } => {
+                write!(f, "{quantity} must be a finite number, got {value}")
+            }
+            Error::NonPositive { quantity, value } => {
+                write!(f, "{quantity} must be positive, got {value}")
+            }
+            Error::OutOfRange { quantity, value, valid } => {
+                write!(f, "{quantity} is out of range: got {value}, valid is {valid}")
+            }
+            Error::OffSphere { distance, r1 } => write!(
+                f,
+                "the position of m1 is {distance} m from the centre of mass, but it must lie on \
+                 the sphere of radius r1 = {r1} m (to 1e-9 relative)"
+            ),
+            Error::NotTangent { radial_velocity, speed } => write!(
+                f,
+                "the velocity of m1 has a radial component {radial_velocity} m/s (speed {speed} \
+                 m/s), but the stick keeps |u| fixed, so the velocity must be tangent to the \
+                 sphere (u·v = 0 to 1e-9 relative)"
+            ),
+            Error::AtPole { theta } => write!(
+                f,
+                "the spherical form needs 0 < θ < π at least 1e-6 rad from either pole, got \
+                 θ = {theta} rad: at the poles φ is undefined and cot θ diverges; use the \
+                 Cartesian form, which is regular everywhere on the sphere"
+            ),
+            Error::StepSizeUnderflow { t, step } => write!(
+                f,
+                "the integrator's step size fell to {step} s at t = {t} s, below the rounding \
+                 of t; the problem is too stiff or singular there for the tolerance asked"
+            ),
+            Error::TooManySteps { t, max_steps } => write!(
+                f,
+                "the integrator used its budget of {max_steps} steps and stopped at t = {t} s; \
+                 raise the budget or loosen the tolerance"
+            ),
+            Error::NonFiniteDerivative { t } => {
+                write!(f, "the right-hand side returned a non-finite value at t = {t} s")
+            }
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// `value`, if it is a finite number.
+pub fn finite(quantity: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() { Ok(value) } else { Err(Error::NonFinite { quantity, value }) }
+}
+
+/// `value`, if it is finite and strictly positive.
+pub fn positive(quantity: &'static str, value: f64) -> Result<f64> {
+    if finite(quantity, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::NonPositive { quantity, value })
+    }
+}

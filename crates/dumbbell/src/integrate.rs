@@ -1,0 +1,624 @@
+//! The explicit Runge–Kutta method DOP853 of Dormand and Prince: order 8, with the 5th- and
+//! 3rd-order embedded error estimates combined as in Hairer's code, a 7th-order continuous
+//! extension (dense output), and location of events on that extension.
+//!
+//! The step-size control follows Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4 and §II.10,
+//! with the safety and limiting factors that SciPy's `solve_ivp(method="DOP853")` uses
+//! (0.9, ×0.2 … ×10, no growth right after a rejection), so that the two take the same
+//! steps. Each step costs 12 evaluations of the right-hand side (the 13th, at the end point,
+//! is reused by the next step); a dense output costs 3 more, and only where asked for.
+
+mod coefficients;
+
+use crate::error::{Error, Result, positive};
+use coefficients::{A, B, C, D, E3, E5};
+
+/// Multiplies the asymptotically optimal step, for safety.
+const SAFETY: f64 = 0.9;
+/// The smallest factor by which a step may shrink after a rejection.
+const MIN_FACTOR: f64 = 0.2;
+/// The largest factor by which a step may grow.
+const MAX_FACTOR: f64 = 10.0;
+/// Step-size exponent −1/(q + 1) for the error estimator's order q = 7.
+const ERROR_EXPONENT: f64 = -1.0 / 8.0;
+/// The default budget of step attempts.
+pub const DEFAULT_MAX_STEPS: usize = 10_000_000;
+
+/// Error tolerances: the local error of each component i is kept below
+/// atol + rtol · max(|y_i(t)|, |y_i(t + h)|) in the root-mean-square sense.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerance {
+    rtol: f64,
+    atol: f64,
+}
+
+impl Tolerance {
+    /// Tolerances with 1e-14 ≤ rtol ≤ 1e-1 (below 1e-14 rounding dominates any error
+    /// estimate) and 0 < atol ≤ 1.
+    pub fn new(rtol: f64, atol: f64) -> Result<Self> {
+        let rtol = positive("rtol (relative tolerance)", rtol)?;
+        let atol = positive("atol (absolute tolerance)", atol)?;
+        if !(1e-14..=1e-1).contains(&rtol) {
+            return Err(Error::OutOfRange {
+                quantity: "rtol (relative tolerance)",
+                value: rtol,
+                valid: "1e-14 ≤ rtol ≤ 1e-1",
+            });
+        }
+        if atol > 1.0 {
+            return Err(Error::OutOfRange {
+                quantity: "atol (absolute tolerance)",
+                value: atol,
+                valid: "0 < atol ≤ 1",
+            });
+        }
+        Ok(Self { rtol, atol })
+    }
+
+    /// rtol = atol = `tol`.
+    pub fn uniform(tol: f64) -> Result<Self> {
+        Self::new(tol, tol)
+    }
+
+    /// The relative tolerance.
+    pub fn rtol(&self) -> f64 {
+        self.rtol
+    }
+
+    /// The absolute tolerance.
+    pub fn atol(&self) -> f64 {
+        self.atol
+    }
+}
+
+/// Work done by an integration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Stats {
+    /// Evaluations of the right-hand side, including the two of the initial-step choice and
+    /// the three of each dense output.
+    pub evaluations: usize,
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+}
+
+/// y′ = f(t, y) for a state of N components. Any closure `FnMut(f64, &[f64; N]) ->
+/// Result<[f64; N]>` is one; an `Err` from it stops the integration with that error.
+pub trait System<const N: usize> {
+    /// f(t, y).
+    fn derivative(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]>;
+}
+
+impl<F, const N: usize> System<N> for F
+where
+    F: FnMut(f64, &[f64; N]) -> Result<[f64; N]>,
+{
+    fn derivative(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
+        self(t, y)
+    }
+}
+
+/// √(Σ xᵢ² / N), the norm of the step-size control.
+fn rms<const N: usize>(x: &[f64; N]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / N as f64).sqrt()
+}
+
+/// y + h Σ_j a_j k_j over the first `a.len()` stages.
+fn combine<const N: usize>(y: &[f64; N], h: f64, a: &[f64], k: &[[f64; N]]) -> [f64; N] {
+    let mut out = *y;
+    for (aj, kj) in a.iter().zip(k) {
+        if *aj != 0.0 {
+            for i in 0..N {
+                out[i] += h * aj * kj[i];
+            }
+        }
+    }
+    out
+}
+
+/// The DOP853 integrator, stepping forward from t0 toward t_end.
+pub struct Dop853<S, const N: usize> {
+    system: S,
+    tol: Tolerance,
+    t: f64,
+    y: [f64; N],
+    t_end: f64,
+    h_abs: f64,
+    /// f(t, y) at the current point: the first stage of the next step.
+    f: [f64; N],
+    t_old: f64,
+    y_old: [f64; N],
+    /// The end point of the last step as the step produced it (before any `set_state`).
+    y_step_end: [f64; N],
+    /// Stages of the last step: 12 of the step, the end-point derivative (FSAL), 3 extra.
+    k: [[f64; N]; 16],
+    dense_ready: bool,
+    max_steps: usize,
+    stats: Stats,
+}
+
+impl<S: System<N>, const N: usize> Dop853<S, N> {
+    /// An integrator for `system` from (t0, y0) to t_end > t0. Chooses the first step by
+    /// Hairer's rule (two evaluations).
+    pub fn new(system: S, t0: f64, y0: [f64; N], t_end: f64, tol: Tolerance) -> Result<Self> {
+        crate::error::finite("t0 (start time, s)", t0)?;
+        crate::error::finite("t_end (end time, s)", t_end)?;
+        if t_end < t0 {
+            return Err(Error::OutOfRange {
+                quantity: "t_end (end time, s)",
+                value: t_end,
+                valid: "t_end ≥ t0 (this integrator steps forward in time)",
+            });
+        }
+        for (i, v) in y0.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(Error::NonFinite {
+                    quantity: ["y0[0]", "y0[1]", "y0[2]", "y0[3]", "y0[4]", "y0[5]", "y0[i]"]
+                        [i.min(6)],
+                    value: *v,
+                });
+            }
+        }
+        let mut me = Self {
+            system,
+            tol,
+            t: t0,
+            y: y0,
+            t_end,
+            h_abs: 0.0,
+            f: [0.0; N],
+            t_old: t0,
+            y_old: y0,
+            y_step_end: y0,
+            k: [[0.0; N]; 16],
+            dense_ready: false,
+            max_steps: DEFAULT_MAX_STEPS,
+            stats: Stats::default(),
+        };
+        me.f = me.eval(t0, &y0)?;
+        me.h_abs = me.initial_step()?;
+        Ok(me)
+    }
+
+    /// Sets the budget of step attempts (default [`DEFAULT_MAX_STEPS`]).
+    pub fn with_max_steps(mut self, max_steps: usize) -> Self {
+        self.max_steps = max_steps;
+        self
+    }
+
+    fn eval(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N]> {
+        self.stats.evaluations += 1;
+        let f = self.system.derivative(t, y)?;
+        if f.iter().all(|v| v.is_finite()) { Ok(f) } else { Err(Error::NonFiniteDerivative { t }) }
+    }
+
+    /// Hairer's starting step (Solving ODEs I, §II.4): a first guess from |y|/|f|, refined by
+    /// an estimate of the second derivative so that the local error is about the tolerance.
+    fn initial_step(&mut self) -> Result<f64> {
+        let interval = self.t_end - self.t;
+        if interval == 0.0 {
+            return Ok(0.0);
+        }
+        let f0 = self.f;
+        let scale: [f64; N] =
+            std::array::from_fn(|i| self.tol.atol + self.y[i].abs() * self.tol.rtol);
+        let d0 = rms::<N>(&std::array::from_fn(|i| self.y[i] / scale[i]));
+        let d1 = rms::<N>(&std::array::from_fn(|i| f0[i] / scale[i]));
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }.min(interval);
+        let y1: [f64; N] = std::array::from_fn(|i| self.y[i] + h0 * f0[i]);
+        let f1 = self.eval(self.t + h0, &y1)?;
+        let d2 = rms::<N>(&std::array::from_fn(|i| (f1[i] - f0[i]) / scale[i])) / h0;
+        let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(1.0 / 8.0)
+        };
+        Ok((100.0 * h0).min(h1).min(interval))
+    }
+
+    /// The current time, s.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// The current state.
+    pub fn y(&self) -> &[f64; N] {
+        &self.y
+    }
+
+    /// Whether t has reached t_end.
+    pub fn is_done(&self) -> bool {
+        self.t >= self.t_end
+    }
+
+    /// Work done so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// The start and end of the last accepted step.
+    pub fn last_step(&self) -> (f64, f64) {
+        (self.t_old, self.t)
+    }
+
+    /// Replaces the current state (for a projection after a step) and re-evaluates the
+    /// derivative there: one evaluation. The last step's dense output is unaffected.
+    pub fn set_state(&mut self, y: [f64; N]) -> Result<()> {
+        self.y = y;
+        self.f = self.eval(self.t, &y)?;
+        Ok(())
+    }
+
+    /// One accepted step toward t_end, with as many rejected attempts as it takes.
+    pub fn step(&mut self) -> Result<()> {
+        if self.is_done() {
+            return Ok(());
+        }
+        let min_step = 10.0 * (next_up(self.t) - self.t);
+        let mut h_abs = self.h_abs.max(min_step);
+        let mut rejected = false;
+        loop {
+            if self.stats.accepted + self.stats.rejected >= self.max_steps {
+                return Err(Error::TooManySteps { t: self.t, max_steps: self.max_steps });
+            }
+            if h_abs < min_step {
+                return Err(Error::StepSizeUnderflow { t: self.t, step: h_abs });
+            }
+            let t_new = (self.t + h_abs).min(self.t_end);
+            let h = t_new - self.t;
+            h_abs = h;
+
+            let mut k = [[0.0; N]; 16];
+            k[0] = self.f;
+            for s in 1..12 {
+                let ys = combine(&self.y, h, &A[s][..s], &k[..s]);
+                k[s] = self.eval(self.t + C[s] * h, &ys)?;
+            }
+            let y_new = combine(&self.y, h, &B, &k[..12]);
+            k[12] = self.eval(t_new, &y_new)?;
+
+            let scale: [f64; N] = std::array::from_fn(|i| {
+                self.tol.atol + self.y[i].abs().max(y_new[i].abs()) * self.tol.rtol
+            });
+            let weighted =
+                |e: &[f64; 13], i: usize| (0..13).map(|j| e[j] * k[j][i]).sum::<f64>() / scale[i];
+            let err5: f64 = (0..N).map(|i| weighted(&E5, i).powi(2)).sum();
+            let err3: f64 = (0..N).map(|i| weighted(&E3, i).powi(2)).sum();
+            let denominator = err5 + 0.01 * err3;
+            let error =
+                if denominator > 0.0 { h * err5 / (denominator * N as f64).sqrt() } else { 0.0 };
+
+            if error < 1.0 {
+                let mut factor = if error == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    MAX_FACTOR.min(SAFETY * error.powf(ERROR_EXPONENT))
+                };
+                if rejected {
+                    factor = factor.min(1.0);
+                }
+                self.h_abs = h_abs * factor;
+                self.t_old = self.t;
+                self.y_old = self.y;
+                self.t = t_new;
+                self.y = y_new;
+                self.y_step_end = y_new;
+                self.f = k[12];
+                self.k = k;
+                self.dense_ready = false;
+                self.stats.accepted += 1;
+                return Ok(());
+            }
+            h_abs *= MIN_FACTOR.max(SAFETY * error.powf(ERROR_EXPONENT));
+            rejected = true;
+            self.stats.rejected += 1;
+        }
+    }
+
+    fn compute_dense_stages(&mut self) -> Result<()> {
+        let h = self.t - self.t_old;
+        for s in 13..16 {
+            let ys = combine(&self.y_old, h, &A[s][..s], &self.k[..s]);
+            self.k[s] = self.eval(self.t_old + C[s] * h, &ys)?;
+        }
+        self.dense_ready = true;
+        Ok(())
+    }
+
+    /// The 7th-order continuous extension over the last accepted step (three extra
+    /// evaluations the first time it is asked for).
+    pub fn dense_output(&mut self) -> Result<DenseOutput<N>> {
+        if !self.dense_ready {
+            self.compute_dense_stages()?;
+        }
+        let h = self.t - self.t_old;
+        let (k, y_old, y_new) = (&self.k, self.y_old, self.y_step_end);
+        let dy: [f64; N] = std::array::from_fn(|i| y_new[i] - y_old[i]);
+        let mut terms = [[0.0; N]; 7];
+        for i in 0..N {
+            terms[0][i] = dy[i];
+            terms[1][i] = h * k[0][i] - dy[i];
+            terms[2][i] = 2.0 * dy[i] - h * (k[12][i] + k[0][i]);
+            for (row, d) in D.iter().enumerate() {
+                terms[3 + row][i] = h * (0..16).map(|j| d[j] * k[j][i]).sum::<f64>();
+            }
+        }
+        Ok(DenseOutput { t_old: self.t_old, h, y_old, terms })
+    }
+}
+
+/// The smallest double above t (t finite).
+fn next_up(t: f64) -> f64 {
+    let next = if t == 0.0 {
+        f64::from_bits(1)
+    } else if t > 0.0 {
+        f64::from_bits(t.to_bits() + 1)
+    } else {
+        f64::from_bits(t.to_bits() - 1)
+    };
+    next.max(t)
+}
+
+/// The continuous extension of one step: a polynomial of degree 7 in the step fraction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DenseOutput<const N: usize> {
+    t_old: f64,
+    h: f64,
+    y_old: [f64; N],
+    terms: [[f64; N]; 7],
+}
+
+impl<const N: usize> DenseOutput<N> {
+    /// The interval [t_old, t_old + h] it covers.
+    pub fn interval(&self) -> (f64, f64) {
+        (self.t_old, self.t_old + self.h)
+    }
+
+    /// The interpolated state at t (meant for t in the step; it extrapolates outside).
+    /// With x = (t − t_old)/h: y_old + x(F0 + (1−x)(F1 + x(F2 + (1−x)(F3 + x(F4 + (1−x)(F5 + x F6)))))).
+    pub fn at(&self, t: f64) -> [f64; N] {
+        let x = if self.h == 0.0 { 0.0 } else { (t - self.t_old) / self.h };
+        std::array::from_fn(|i| {
+            let mut acc = 0.0;
+            for (n, term) in self.terms.iter().enumerate().rev() {
+                acc += term[i];
+                acc *= if n % 2 == 0 { x } else { 1.0 - x };
+            }
+            self.y_old[i] + acc
+        })
+    }
+}
+
+/// Which zero crossings of an event function count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    /// From negative to positive.
+    Rising,
+    /// From positive to negative.
+    Falling,
+    /// Either way.
+    Either,
+}
+
+impl Direction {
+    /// Whether a change of sign from `before` to `after` counts.
+    pub fn accepts(self, before: f64, after: f64) -> bool {
+        match self {
+            Direction::Rising => before < 0.0 && after >= 0.0,
+            Direction::Falling => before > 0.0 && after <= 0.0,
+            Direction::Either => (before < 0.0 && after >= 0.0) || (before > 0.0 && after <= 0.0),
+        }
+    }
+}
+
+/// The time in [a, b] where g changes sign, given g(a) and g(b) of opposite signs, found on the
+/// dense output by the Illinois variant of regula falsi to within a few units in the last
+/// place of t.
+pub fn locate_crossing<const N: usize>(
+    dense: &DenseOutput<N>,
+    g: &impl Fn(f64, &[f64; N]) -> f64,
+    mut a: f64,
+    mut ga: f64,
+    mut b: f64,
+    mut gb: f64,
+) -> f64 {
+    let mut side = 0;
+    for _ in 0..200 {
+        if gb == 0.0 {
+            return b;
+        }
+        if (b - a).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs()) {
+            break;
+        }
+        let mut c = (a * gb - b * ga) / (gb - ga);
+        if !(c > a.min(b) && c < a.max(b)) {
+            c = 0.5 * (a + b);
+        }
+        let gc = g(c, &dense.at(c));
+        if gc == 0.0 {
+            return c;
+        }
+        if (gc > 0.0) == (gb > 0.0) {
+            b = c;
+            gb = gc;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        } else {
+            a = c;
+            ga = gc;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    if ga.abs() < gb.abs() { a } else { b }
+}
+
+/// An event: the times where `g(t, y)` crosses zero in the given direction, optionally
+/// ending the integration after a number of crossings.
+pub struct Event<'a, const N: usize> {
+    /// The event function.
+    pub g: &'a dyn Fn(f64, &[f64; N]) -> f64,
+    /// Which crossings count.
+    pub direction: Direction,
+    /// Stop the integration once this many crossings are found.
+    pub stop_after: Option<usize>,
+}
+
+/// What [`solve`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution<const N: usize> {
+    /// The state at each requested output time, in order.
+    pub outputs: Vec<[f64; N]>,
+    /// For each event, the (t, y) of each crossing, in order.
+    pub crossings: Vec<Vec<(f64, [f64; N])>>,
+    /// The time the integration ended (t_end, or earlier if an event stopped it).
+    pub t_final: f64,
+    /// The state there.
+    pub y_final: [f64; N],
+    /// Work done.
+    pub stats: Stats,
+}
+
+/// Tolerances and the step budget of one integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Control {
+    /// Error tolerances.
+    pub tolerance: Tolerance,
+    /// Budget of step attempts.
+    pub max_steps: usize,
+}
+
+impl Control {
+    /// These tolerances and the default budget [`DEFAULT_MAX_STEPS`].
+    pub fn new(tolerance: Tolerance) -> Self {
+        Self { tolerance, max_steps: DEFAULT_MAX_STEPS }
+    }
+}
+
+/// Integrates y′ = f(t, y) from `start` = (t0, y0) to t_end with DOP853: the state at each of
+/// `times` (ascending, within [t0, t_end]) from the dense output, and the crossings of each
+/// event located on it. After each step, `project` may return a corrected state (one extra
+/// evaluation); it sees the state and returns `None` to leave it.
+pub fn solve<S: System<N>, const N: usize>(
+    system: S,
+    start: (f64, [f64; N]),
+    t_end: f64,
+    control: Control,
+    times: &[f64],
+    events: &[Event<'_, N>],
+    mut project: impl FnMut(&[f64; N]) -> Option<[f64; N]>,
+) -> Result<Solution<N>> {
+    let (t0, y0) = start;
+    for (i, &t) in times.iter().enumerate() {
+        crate::error::finite("output time (s)", t)?;
+        if t < t0 || t > t_end || (i > 0 && t < times[i - 1]) {
+            return Err(Error::OutOfRange {
+                quantity: "output time (s)",
+                value: t,
+                valid: "ascending times within [t0, t_end]",
+            });
+        }
+    }
+    let mut solver =
+        Dop853::new(system, t0, y0, t_end, control.tolerance)?.with_max_steps(control.max_steps);
+    let mut outputs = Vec::with_capacity(times.len());
+    let mut next = 0;
+    while next < times.len() && times[next] == t0 {
+        outputs.push(y0);
+        next += 1;
+    }
+    let mut crossings = vec![Vec::new(); events.len()];
+    let mut g_before: Vec<f64> = events.iter().map(|e| (e.g)(t0, &y0)).collect();
+    let mut stop = false;
+    while !solver.is_done() && !stop {
+        solver.step()?;
+        let (t_a, t_b) = solver.last_step();
+        let y_b = *solver.y();
+        // The dense output costs three evaluations: only build it for an output strictly
+        // inside the step or for an event.
+        let wants_interior_output = next < times.len() && times[next] < t_b;
+        let g_after: Vec<f64> = events.iter().map(|e| (e.g)(t_b, &y_b)).collect();
+        let has_event =
+            events.iter().enumerate().any(|(i, e)| e.direction.accepts(g_before[i], g_after[i]));
+        if !wants_interior_output && !has_event {
+            while next < times.len() && times[next] == t_b {
+                outputs.push(y_b);
+                next += 1;
+            }
+        } else {
+            let dense = solver.dense_output()?;
+            let mut t_stop = t_b;
+            for (i, e) in events.iter().enumerate() {
+                if e.direction.accepts(g_before[i], g_after[i]) {
+                    let t = locate_crossing(&dense, &e.g, t_a, g_before[i], t_b, g_after[i]);
+                    crossings[i].push((t, dense.at(t)));
+                    if e.stop_after.is_some_and(|n| crossings[i].len() >= n) {
+                        stop = true;
+                        t_stop = t_stop.min(t);
+                    }
+                }
+            }
+            while next < times.len() && times[next] <= t_stop {
+                outputs.push(if times[next] == t_b { y_b } else { dense.at(times[next]) });
+                next += 1;
+            }
+            if stop {
+                return Ok(Solution {
+                    outputs,
+                    crossings,
+                    t_final: t_stop,
+                    y_final: dense.at(t_stop),
+                    stats: solver.stats(),
+                });
+            }
+        }
+        g_before = g_after;
+        if let Some(y) = project(&y_b) {
+            solver.set_state(y)?;
+            g_before = events.iter().map(|e| (e.g)(t_b, &y)).collect();
+        }
+    }
+    Ok(Solution {
+        outputs,
+        crossings,
+        t_final: solver.t(),
+        y_final: *solver.y(),
+        stats: solver.stats(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::coefficients::{A, B, C, E3, E5};
+
+    #[test]
+    fn each_stage_row_sums_to_its_node() {
+        // Σ_j a_ij = c_i: every stage is consistent in time.
+        for i in 1..16 {
+            let sum: f64 = A[i].iter().sum();
+            assert!((sum - C[i]).abs() < 1e-13, "row {i}: {sum} vs {}", C[i]);
+        }
+    }
+
+    #[test]
+    fn the_weights_satisfy_the_quadrature_conditions_to_order_eight() {
+        // Σ b_i c_i^(q−1) = 1/q for q = 1 … 8: the bushy-tree order conditions.
+        for q in 1..=8 {
+            let sum: f64 = B.iter().zip(&C).map(|(b, c)| b * c.powi(q - 1)).sum();
+            assert!((sum - 1.0 / q as f64).abs() < 1e-13, "q = {q}: {sum}");
+        }
+    }
+
+    #[test]
+    fn the_error_estimators_vanish_on_polynomials_they_integrate_exactly() {
+        // E5 is the difference of two formulas exact for constants: Σ e_i = 0 (with the FSAL
+        // weight), and E3 likewise.
+        assert!(E5.iter().sum::<f64>().abs() < 1e-13);
+        assert!(E3.iter().sum::<f64>().abs() < 1e-13);
+    }
+}

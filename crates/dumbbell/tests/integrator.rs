@@ -1,0 +1,427 @@
+//! The DOP853 integrator as a specification: against SciPy's step counts, against an
+//! independent implementation (`ode_solvers`), against exact solutions and the
+//! high-precision reference values of the numerics notes, and on every error path.
+
+mod common;
+
+use common::rel;
+use dumbbell::elliptic::{in_plane_exact_state, in_plane_period};
+use dumbbell::integrate::{Control, Direction, Dop853, Event, Tolerance, solve};
+use dumbbell::periods::{in_plane_period_measured, out_of_plane_period_measured};
+use dumbbell::scenarios::{
+    cartesian_in_plane, cartesian_north_pole_kick, seed_dumbbell, unit_orbit,
+};
+use dumbbell::simulate::{Options, crossings, sample_times, simulate, simulate_spherical};
+use dumbbell::{Attitude, CartesianState, Error, FarModel, Vector3};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+fn far() -> FarModel {
+    FarModel::new(seed_dumbbell(), unit_orbit())
+}
+
+fn in_plane_from(theta0: f64) -> CartesianState {
+    CartesianState::upper_hemisphere(0.0, 10.0 * theta0.sin(), 0.0, 0.0, 10.0).unwrap()
+}
+
+#[test]
+fn it_takes_the_same_steps_as_scipys_dop853() {
+    // SciPy 1.17.1, solve_ivp(method="DOP853", rtol=atol=tol) on the same system, t ∈ [0, 64]:
+    // nfev 2510 / 4538 / 8846 for y(0) = 1 m and 2654 / 5114 / 10454 for θ0 = 0.2 (y(0) = 1.987 m),
+    // the latter as in the numerics notes. Equality, not closeness: it is the same algorithm.
+    let cases =
+        [(cartesian_in_plane(), [2510, 4538, 8846]), (in_plane_from(0.2), [2654, 5114, 10454])];
+    for (start, expected) in cases {
+        for (tol, nfev) in [1e-6, 1e-9, 1e-12].into_iter().zip(expected) {
+            let tr = simulate(&far(), &start, &[0.0, 64.0], &Options::with_tolerance(tol).unwrap())
+                .unwrap();
+            assert_eq!(tr.stats.evaluations, nfev, "tol {tol}");
+        }
+    }
+}
+
+#[test]
+fn it_agrees_with_an_independent_dop853() {
+    use ode_solvers::{Dop853 as Reference, OutputType, System as RefSystem, Vector6};
+    struct Far;
+    impl RefSystem<f64, Vector6<f64>> for Far {
+        fn system(&self, _t: f64, y: &Vector6<f64>, dy: &mut Vector6<f64>) {
+            let model = far();
+            let (u, v) = (Vector3::new(y[0], y[1], y[2]), Vector3::new(y[3], y[4], y[5]));
+            let (a, _) = dumbbell::cartesian::constrained_acceleration(&model, &u, &v);
+            *dy = Vector6::new(v.x, v.y, v.z, a.x, a.y, a.z);
+        }
+    }
+    let start = cartesian_north_pole_kick(10.0).unwrap();
+    let (u, v) = (start.position(), start.velocity());
+    // Hairer's own controller settings (safety 0.9, factors 0.333 … 6). Step-end output:
+    // ode_solvers' fixed-grid dense output mis-reports the final grid point (x = −4.4289 at
+    // t = 64 with a 0.5 s grid, where its own step ends give −4.393914254).
+    let y0 = Vector6::new(u.x, u.y, u.z, v.x, v.y, v.z);
+    let mut reference = Reference::from_param(
+        Far,
+        0.0,
+        64.0,
+        0.5,
+        y0,
+        1e-12,
+        1e-12,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        64.0,
+        0.0,
+        1_000_000,
+        1000,
+        OutputType::Sparse,
+    );
+    reference.integrate().unwrap();
+    let (ts, ys) = reference.results().get();
+    assert_eq!(*ts.last().unwrap(), 64.0);
+    let theirs = ys.last().unwrap();
+    let ours = simulate(&far(), &start, &[0.0, 64.0], &Options::with_tolerance(1e-12).unwrap())
+        .unwrap()
+        .samples[1];
+    for i in 0..3 {
+        assert!(
+            (ours.position[i] - theirs[i]).abs() < 1e-9,
+            "x{i}: {} vs {}",
+            ours.position[i],
+            theirs[i]
+        );
+        assert!((ours.velocity[i] - theirs[i + 3]).abs() < 1e-9, "v{i}");
+    }
+}
+
+#[test]
+fn it_reproduces_the_high_precision_reference_values() {
+    // North-pole kick ẋ = ẏ = 10 m/s, values from 128–200-bit Taylor integration (numerics
+    // notes), to 1e-8 at rtol = atol = 1e-12.
+    let reference = [
+        (
+            10.0,
+            [
+                -3.569188991,
+                1.098374634,
+                9.276554485,
+                10.00761251,
+                -5.048312567,
+                4.448203150,
+                49.42820387,
+            ],
+        ),
+        (
+            32.0,
+            [
+                4.847083621,
+                -4.694116227,
+                7.380450746,
+                -5.435656506,
+                -0.6547990357,
+                3.153381770,
+                15.98986230,
+            ],
+        ),
+        (
+            64.0,
+            [
+                -4.393914254,
+                -1.292455371,
+                8.889492485,
+                -7.727828550,
+                -6.002084594,
+                -4.692376146,
+                45.43658402,
+            ],
+        ),
+    ];
+    let times: Vec<f64> = std::iter::once(0.0).chain(reference.iter().map(|r| r.0)).collect();
+    let tr = simulate(
+        &far(),
+        &cartesian_north_pole_kick(10.0).unwrap(),
+        &times,
+        &Options::with_tolerance(1e-12).unwrap(),
+    )
+    .unwrap();
+    for (sample, (t, values)) in tr.samples[1..].iter().zip(reference) {
+        assert_eq!(sample.t, t);
+        let ours = [
+            sample.position.x,
+            sample.position.y,
+            sample.position.z,
+            sample.velocity.x,
+            sample.velocity.y,
+            sample.velocity.z,
+            sample.tension,
+        ];
+        for (a, b) in ours.iter().zip(values) {
+            // The table itself is rounded to 10 significant digits.
+            assert!((a - b).abs() < 1e-8 + 5e-10 * b.abs(), "t = {t}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn its_error_follows_the_tolerance_on_the_exact_in_plane_solution() {
+    // Against y = r1 k sn(√3 t + K), z = r1 dn(√3 t + K): the final error is within a few
+    // tolerances, and falls by about 1000 for each factor 1000 in tolerance.
+    let theta0 = 0.1f64.asin();
+    let exact = in_plane_exact_state(&unit_orbit(), 10.0, theta0, 64.0).unwrap();
+    let mut errors = vec![];
+    for tol in [1e-6, 1e-9, 1e-12] {
+        let s = simulate(
+            &far(),
+            &cartesian_in_plane(),
+            &[0.0, 64.0],
+            &Options::with_tolerance(tol).unwrap(),
+        )
+        .unwrap()
+        .samples[1];
+        let error = (s.position - Vector3::new(0.0, exact[0], exact[1])).norm();
+        assert!(error < 10.0 * tol, "tol {tol}: {error}");
+        errors.push(error);
+    }
+    assert!(errors[0] / errors[1] > 300.0 && errors[1] / errors[2] > 300.0, "{errors:?}");
+}
+
+#[test]
+fn its_dense_output_is_as_accurate_as_its_steps() {
+    // 641 samples between the steps, each against the exact solution.
+    let theta0 = 0.1f64.asin();
+    let times = sample_times(64.0, 0.1).unwrap();
+    let tr =
+        simulate(&far(), &cartesian_in_plane(), &times, &Options::with_tolerance(1e-12).unwrap())
+            .unwrap();
+    assert_eq!(tr.samples.len(), 641);
+    // The global error at the step ends grows to ~1e-11 here (velocities are ~1.7 m/s); a
+    // faulty interpolant (such as one with two factors swapped) is off by ~1e-8.
+    for s in &tr.samples {
+        let e = in_plane_exact_state(&unit_orbit(), 10.0, theta0, s.t).unwrap();
+        let errors =
+            [s.position.y - e[0], s.position.z - e[1], s.velocity.y - e[2], s.velocity.z - e[3]];
+        assert!(errors.iter().all(|x| x.abs() < 5e-11), "t = {}: {errors:?}", s.t);
+    }
+}
+
+#[test]
+fn the_measured_in_plane_period_is_the_elliptic_one() {
+    // 4 K(sin θ0)/(√3 ω) for θ0 from 0.01 to 1.4 rad, to 1e-9 relative.
+    let options = Options::with_tolerance(1e-12).unwrap();
+    for theta0 in [0.01, 0.1, 0.2, 0.5, 0.8, 1.0, 1.2, 1.4] {
+        let measured = in_plane_period_measured(&far(), theta0, &options).unwrap();
+        let exact = in_plane_period(&unit_orbit(), theta0).unwrap();
+        assert!(rel(measured, exact, 0.0) < 1e-9, "θ0 = {theta0}: {measured} vs {exact}");
+    }
+    // The notes' reference: θ0 = 0.2 gives 3.664210773958816 s, 1.01 % above 2π/√3.
+    let t = in_plane_period(&unit_orbit(), 0.2).unwrap();
+    assert!((t - 3.664210773958816).abs() < 1e-14);
+    assert!((t / (2.0 * PI / 3f64.sqrt()) - 1.0101).abs() < 1e-4);
+}
+
+#[test]
+fn the_measured_periods_tend_to_the_linear_ones() {
+    // 2π/(√3 ω) ≈ 3.628 s in the plane (F.5.10) and π/ω ≈ 3.142 s out of it (F.5.13), with
+    // corrections of order θ0².
+    let options = Options::with_tolerance(1e-12).unwrap();
+    for theta0 in [0.001, 0.01, 0.05] {
+        let in_plane = in_plane_period_measured(&far(), theta0, &options).unwrap();
+        let out_of_plane = out_of_plane_period_measured(&far(), theta0, &options).unwrap();
+        assert!(rel(in_plane, 2.0 * PI / 3f64.sqrt(), 0.0) < theta0 * theta0, "{in_plane}");
+        assert!(rel(out_of_plane, PI, 0.0) < theta0 * theta0, "{out_of_plane}");
+    }
+}
+
+#[test]
+fn out_of_plane_libration_leaves_its_plane_by_the_reference_amount() {
+    // θ0 = 0.2, φ0 = 0 at rest: the largest |y| on [0, 41.6] is 0.1993078551 m at
+    // t = 20.95225630 s (numerics notes), found at the zeros of ẏ.
+    let start = CartesianState::upper_hemisphere(10.0 * 0.2f64.sin(), 0.0, 0.0, 0.0, 10.0).unwrap();
+    let extremes = crossings(
+        &far(),
+        &start,
+        41.6,
+        |s| s.velocity.y,
+        Direction::Either,
+        None,
+        &Options::with_tolerance(1e-12).unwrap(),
+    )
+    .unwrap();
+    let widest =
+        extremes.iter().max_by(|a, b| a.position.y.abs().total_cmp(&b.position.y.abs())).unwrap();
+    assert!((widest.position.y.abs() - 0.1993078551).abs() < 1e-9, "{}", widest.position.y);
+    assert!((widest.t - 20.95225630).abs() < 1e-7, "{}", widest.t);
+}
+
+#[test]
+fn ten_thousand_orbits_keep_the_jacobi_integral_and_the_constraint() {
+    // The diagonal start (x = y = 1 m) over 10⁴ orbits at rtol = atol = 1e-12.
+    let start = CartesianState::upper_hemisphere(1.0, 1.0, 0.0, 0.0, 10.0).unwrap();
+    let t_end = 1e4 * 2.0 * PI;
+    for project in [false, true] {
+        let options = Options::with_tolerance(1e-12).unwrap().projected(project);
+        let tr = simulate(&far(), &start, &[0.0, t_end], &options).unwrap();
+        let (first, last) = (tr.samples[0], tr.samples[1]);
+        let jacobi_drift = (last.integral - first.integral).abs() / first.integral.abs();
+        let constraint_drift = (last.position.norm() - 10.0).abs() / 10.0;
+        let tangency = last.position.dot(&last.velocity).abs() / (10.0 * last.velocity.norm());
+        assert!(jacobi_drift < 1e-9, "projection {project}: Jacobi drift {jacobi_drift}");
+        if project {
+            assert!(constraint_drift < 1e-15 && tangency < 1e-14, "{constraint_drift} {tangency}");
+        } else {
+            assert!(constraint_drift < 1e-9, "constraint drift {constraint_drift}");
+        }
+    }
+}
+
+#[test]
+fn the_spherical_form_reproduces_the_cartesian_one_off_the_pole() {
+    // The seed's out-of-plane case (F.7.6) never comes near the pole.
+    let start = Attitude::new(0.2, 0.0, 0.0, 0.0).unwrap();
+    let times = sample_times(20.0, 0.5).unwrap();
+    let options = Options::with_tolerance(1e-12).unwrap();
+    let spherical = simulate_spherical(&unit_orbit(), &start, &times, &options).unwrap();
+    let cartesian =
+        simulate(&far(), &start.to_cartesian(&seed_dumbbell()), &times, &options).unwrap();
+    for (s, c) in spherical.iter().zip(&cartesian.samples) {
+        let u = s.attitude.to_cartesian(&seed_dumbbell()).position();
+        assert!((u - c.position).norm() < 1e-9, "t = {}", s.t);
+    }
+}
+
+#[test]
+fn the_spherical_form_stops_at_the_pole_and_names_the_way_round() {
+    // In-plane libration with φ̇ = 0 passes exactly through θ = 0.
+    let start = Attitude::new(0.2, FRAC_PI_2, 0.0, 0.0).unwrap();
+    let e =
+        simulate_spherical(&unit_orbit(), &start, &[0.0, 10.0], &Options::default()).unwrap_err();
+    assert!(matches!(e, Error::AtPole { .. }), "{e}");
+    assert!(e.to_string().contains("Cartesian"));
+    // The seed's own in-plane case, with φ̇ = 0.01 rad/s, misses the pole and runs.
+    simulate_spherical(
+        &unit_orbit(),
+        &Attitude::new(0.2, FRAC_PI_2, 0.0, 0.01).unwrap(),
+        &[0.0, 10.0],
+        &Options::default(),
+    )
+    .unwrap();
+}
+
+#[test]
+fn a_blow_up_is_reported_as_step_size_underflow() {
+    // y′ = y², y(0) = 1 has y = 1/(1 − t): it cannot pass t = 1.
+    let system = |_t: f64, y: &[f64; 1]| Ok([y[0] * y[0]]);
+    let e = solve(
+        system,
+        (0.0, [1.0]),
+        2.0,
+        Control { tolerance: Tolerance::uniform(1e-8).unwrap(), max_steps: 1_000_000 },
+        &[],
+        &[],
+        |_| None,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::StepSizeUnderflow { t, .. } if (t - 1.0).abs() < 1e-3), "{e}");
+}
+
+#[test]
+fn a_step_budget_is_enforced() {
+    let system = |_t: f64, y: &[f64; 2]| Ok([y[1], -y[0]]);
+    let e = solve(
+        system,
+        (0.0, [1.0, 0.0]),
+        1e4,
+        Control { tolerance: Tolerance::uniform(1e-10).unwrap(), max_steps: 100 },
+        &[],
+        &[],
+        |_| None,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::TooManySteps { max_steps: 100, .. }), "{e}");
+}
+
+#[test]
+fn a_non_finite_derivative_is_reported() {
+    let system = |t: f64, _y: &[f64; 1]| Ok([if t > 0.5 { f64::NAN } else { 1.0 }]);
+    let e = solve(
+        system,
+        (0.0, [0.0]),
+        1.0,
+        Control { tolerance: Tolerance::uniform(1e-8).unwrap(), max_steps: 1000 },
+        &[],
+        &[],
+        |_| None,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::NonFiniteDerivative { t } if t > 0.5), "{e}");
+}
+
+#[test]
+fn bad_output_times_and_ends_are_refused() {
+    let system = |_t: f64, y: &[f64; 1]| Ok([y[0]]);
+    let tol = Tolerance::uniform(1e-8).unwrap();
+    assert!(matches!(
+        solve(
+            system,
+            (0.0, [1.0]),
+            1.0,
+            Control { tolerance: tol, max_steps: 1000 },
+            &[0.5, 0.2],
+            &[],
+            |_| None
+        ),
+        Err(Error::OutOfRange { .. })
+    ));
+    assert!(matches!(
+        solve(
+            system,
+            (0.0, [1.0]),
+            1.0,
+            Control { tolerance: tol, max_steps: 1000 },
+            &[2.0],
+            &[],
+            |_| None
+        ),
+        Err(Error::OutOfRange { .. })
+    ));
+    assert!(Dop853::new(system, 1.0, [1.0], 0.0, tol).is_err());
+    assert!(matches!(Dop853::new(system, 0.0, [f64::NAN], 1.0, tol), Err(Error::NonFinite { .. })));
+    assert!(matches!(sample_times(-1.0, 0.1), Err(Error::NonPositive { .. })));
+    assert!(matches!(sample_times(1.0, 0.0), Err(Error::NonPositive { .. })));
+}
+
+#[test]
+fn events_are_located_on_the_dense_output() {
+    // y″ = −y from (1, 0): the zeros of y fall at π/2 + kπ.
+    let system = |_t: f64, y: &[f64; 2]| Ok([y[1], -y[0]]);
+    let g = |_t: f64, y: &[f64; 2]| y[0];
+    let events = [Event { g: &g, direction: Direction::Either, stop_after: Some(5) }];
+    let s = solve(
+        system,
+        (0.0, [1.0, 0.0]),
+        100.0,
+        Control { tolerance: Tolerance::uniform(1e-12).unwrap(), max_steps: 100_000 },
+        &[],
+        &events,
+        |_| None,
+    )
+    .unwrap();
+    assert_eq!(s.crossings[0].len(), 5);
+    for (k, (t, _)) in s.crossings[0].iter().enumerate() {
+        // The phase error of the solution itself grows to ~1e-12 over these 14 s.
+        assert!((t - (PI / 2.0 + k as f64 * PI)).abs() < 1e-11, "{k}: {t}");
+    }
+    assert!((s.t_final - 4.5 * PI).abs() < 1e-11);
+    // Falling only: every other zero.
+    let events = [Event { g: &g, direction: Direction::Falling, stop_after: None }];
+    let s = solve(
+        system,
+        (0.0, [1.0, 0.0]),
+        10.0,
+        Control { tolerance: Tolerance::uniform(1e-12).unwrap(), max_steps: 100_000 },
+        &[],
+        &events,
+        |_| None,
+    )
+    .unwrap();
+    assert_eq!(s.crossings[0].len(), 2);
+}
