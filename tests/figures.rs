@@ -1,1 +1,71 @@
-//! placeholder
+//! The figures in `book/figures` are the ones the code renders now, and the book shows
+//! exactly those. Regenerate them with `cargo xtask figures`.
+
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn every_committed_figure_matches_a_fresh_render() {
+    let figures = dumbbell_figures::all().expect("every figure renders");
+    let problems = dumbbell_figures::stale(&figures, &root().join("book/figures"));
+    assert!(problems.is_empty(), "stale figures (run `cargo xtask figures`):\n  {}", problems.join("\n  "));
+}
+
+#[test]
+fn rendering_twice_gives_identical_bytes() {
+    let first = dumbbell_figures::all().expect("every figure renders");
+    let second = dumbbell_figures::all().expect("every figure renders");
+    assert_eq!(first, second);
+}
+
+/// The `figures/…` paths a chapter mentions: includes, images, data links.
+fn figure_references(markdown: &str) -> Vec<String> {
+    let mut found = vec![];
+    for (i, _) in markdown.match_indices("figures/") {
+        let rest = &markdown[i..];
+        let end = rest.find(|c: char| c == ')' || c == '}' || c == '"' || c.is_whitespace()).unwrap_or(rest.len());
+        found.push(rest[..end].to_string());
+    }
+    found
+}
+
+fn chapters() -> Vec<PathBuf> {
+    let mut chapters: Vec<PathBuf> = std::fs::read_dir(root().join("book"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    chapters.sort();
+    chapters
+}
+
+#[test]
+fn every_figure_the_book_references_exists() {
+    let mut missing = vec![];
+    for chapter in chapters() {
+        let text = std::fs::read_to_string(&chapter).unwrap();
+        for reference in figure_references(&text) {
+            if !root().join("book").join(&reference).exists() {
+                missing.push(format!("{}: {reference}", chapter.file_name().unwrap().to_string_lossy()));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "the book references missing figures:\n  {}", missing.join("\n  "));
+}
+
+#[test]
+fn every_rendered_figure_is_shown_in_the_book() {
+    let figures = dumbbell_figures::all().expect("every figure renders");
+    let text: String = chapters().iter().map(|c| std::fs::read_to_string(c).unwrap()).collect();
+    let unshown: Vec<&str> = figures.iter().map(|f| f.id.as_str()).filter(|id| !text.contains(&format!("{{{{#include figures/{id}.md}}}}"))).collect();
+    assert!(unshown.is_empty(), "figures that no chapter includes: {unshown:?}");
+}
+
+#[test]
+fn the_reference_scanner_reads_includes_and_links() {
+    let md = "{{#include figures/f10-08a.md}}\n![x](figures/a.svg) [Data](figures/a.csv).";
+    assert_eq!(figure_references(md), ["figures/f10-08a.md", "figures/a.svg", "figures/a.csv"]);
+}

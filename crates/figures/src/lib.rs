@@ -1,1 +1,117 @@
-//! figures
+//! Every figure of the book, rendered from the companion crate's solutions with one plot
+//! style. Each figure is three files in `book/figures/`: the SVG, its data as CSV, and a
+//! Markdown fragment with the image and a caption whose numbers are computed here, never
+//! typed. The chapters include the fragments, so a caption cannot disagree with its figure.
+
+pub mod plot;
+mod spherical_figures;
+mod cartesian_figures;
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// One rendered figure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// File stem, e.g. `f10-08a`.
+    pub id: String,
+    /// The number the book cites, e.g. `F.10.8a`.
+    pub number: String,
+    /// A one-sentence text alternative: what the figure shows.
+    pub alt: String,
+    /// The caption, Markdown, numbers computed.
+    pub caption: String,
+    /// The SVG document.
+    pub svg: String,
+    /// The plotted data.
+    pub csv: String,
+}
+
+impl Figure {
+    /// The Markdown fragment a chapter includes: the image, the caption, the data link.
+    pub fn fragment(&self) -> String {
+        format!(
+            "<figure class=\"plot\" id=\"figure-{number}\">\n\n![{alt}](figures/{id}.svg)\n\n<figcaption>\n\n<span class=\"figure-number\">Figure {number}.</span> {caption} [Data (CSV)](figures/{id}.csv).\n\n</figcaption>\n</figure>\n",
+            number = self.number,
+            alt = self.alt,
+            id = self.id,
+            caption = self.caption
+        )
+    }
+
+    /// The three files: (name, contents).
+    pub fn files(&self) -> [(String, String); 3] {
+        [
+            (format!("{}.svg", self.id), self.svg.clone()),
+            (format!("{}.csv", self.id), self.csv.clone()),
+            (format!("{}.md", self.id), self.fragment()),
+        ]
+    }
+}
+
+/// A CSV table: a header and rows, full precision (Rust's shortest round-trip form).
+pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String {
+    let mut out = header.join(",");
+    out.push('\n');
+    for row in rows {
+        let cells: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
+        let _ = writeln!(out, "{}", cells.join(","));
+    }
+    out
+}
+
+/// Every figure of the book, in book order.
+pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
+    let mut figures = spherical_figures::all()?;
+    figures.extend(cartesian_figures::all()?);
+    Ok(figures)
+}
+
+/// Writes every figure's files into `dir`, removing figure files that are no longer made.
+pub fn write_all(figures: &[Figure], dir: &Path) -> std::io::Result<usize> {
+    std::fs::create_dir_all(dir)?;
+    let mut written = 0;
+    let wanted: Vec<String> = figures.iter().flat_map(|f| f.files().map(|(name, _)| name)).collect();
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_string();
+        if !wanted.contains(&name) {
+            std::fs::remove_file(&path)?;
+        }
+    }
+    for figure in figures {
+        for (name, contents) in figure.files() {
+            let path = dir.join(name);
+            if std::fs::read_to_string(&path).ok().as_deref() != Some(contents.as_str()) {
+                std::fs::write(&path, contents)?;
+                written += 1;
+            }
+        }
+    }
+    Ok(written)
+}
+
+/// The files in `dir` that differ from a fresh render, are missing, or are left over.
+pub fn stale(figures: &[Figure], dir: &Path) -> Vec<String> {
+    let mut problems = vec![];
+    let mut wanted = vec![];
+    for figure in figures {
+        for (name, contents) in figure.files() {
+            match std::fs::read_to_string(dir.join(&name)) {
+                Ok(on_disk) if on_disk == contents => {}
+                Ok(_) => problems.push(format!("{name} differs from a fresh render")),
+                Err(_) => problems.push(format!("{name} is missing")),
+            }
+            wanted.push(name);
+        }
+    }
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if !wanted.contains(&name) {
+                problems.push(format!("{name} is left over: no figure makes it"));
+            }
+        }
+    }
+    problems
+}

@@ -1,0 +1,469 @@
+//! The book's plot style on top of plotters' SVG backend: one look for every figure.
+//!
+//! What plotters does not do for us, and this module does (see the figure notes):
+//! - it rounds coordinates to whole pixels, so we draw at 3× and set the SVG's displayed size
+//!   back to 1× (the viewBox keeps 3×), simplify each polyline in pixel space and round its
+//!   joins, which removes the staircase and the miter spikes;
+//! - it clamps points outside the axes onto the frame, so we clip lines to the axes first;
+//! - it has no equal-aspect option, so we widen one axis range until a circle is round;
+//! - its legends sit inside the plot area, so we draw our own strip above it.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// Everything is drawn this many times larger than it is displayed.
+const SCALE: f64 = 3.0;
+
+/// The Okabe–Ito colour-blind-safe palette, in the order lines use it.
+pub const BLUE: RGBColor = RGBColor(0x00, 0x72, 0xB2);
+/// Vermillion.
+pub const VERMILLION: RGBColor = RGBColor(0xD5, 0x5E, 0x00);
+/// Bluish green.
+pub const GREEN: RGBColor = RGBColor(0x00, 0x9E, 0x73);
+/// Orange.
+pub const ORANGE: RGBColor = RGBColor(0xE6, 0x9F, 0x00);
+/// Reddish purple.
+pub const PURPLE: RGBColor = RGBColor(0xCC, 0x79, 0xA7);
+/// Sky blue.
+pub const SKY: RGBColor = RGBColor(0x56, 0xB4, 0xE9);
+/// Text and axes.
+pub const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
+/// Reference lines and markers that are not data.
+pub const GREY: RGBColor = RGBColor(0x6E, 0x6E, 0x6E);
+const GRID: RGBColor = RGBColor(0xD9, 0xD9, 0xD9);
+const GRID_LIGHT: RGBColor = RGBColor(0xF0, 0xF0, 0xF0);
+const FONT: &str = "DejaVu Sans, Liberation Sans, Arial, Helvetica, sans-serif";
+
+/// A data line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// Legend text; unlabelled lines stay out of the legend.
+    pub label: Option<String>,
+    /// The points, in data coordinates.
+    pub points: Vec<(f64, f64)>,
+    /// Its colour.
+    pub color: RGBColor,
+    /// Stroke width at 1×, px.
+    pub width: f64,
+    /// Dashed instead of solid.
+    pub dashed: bool,
+}
+
+impl Line {
+    /// A solid 2 px line.
+    pub fn new(points: Vec<(f64, f64)>, color: RGBColor) -> Self {
+        Self { label: None, points, color, width: 2.0, dashed: false }
+    }
+
+    /// With a legend entry.
+    pub fn label(mut self, label: impl Into<String>) -> Self {
+        self.label = Some(label.into());
+        self
+    }
+
+    /// With another stroke width (px at 1×).
+    pub fn width(mut self, width: f64) -> Self {
+        self.width = width;
+        self
+    }
+
+    /// Dashed.
+    pub fn dashed(mut self) -> Self {
+        self.dashed = true;
+        self
+    }
+}
+
+/// A reference line across the plot (a predicted period, a static tension), with a label.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Guide {
+    /// x = value.
+    Vertical(f64, String),
+    /// y = value.
+    Horizontal(f64, String),
+}
+
+/// A marked point (a start, an end) with a label beside it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dot {
+    /// Where, in data coordinates.
+    pub at: (f64, f64),
+    /// Its label.
+    pub label: String,
+    /// Its colour.
+    pub color: RGBColor,
+}
+
+/// A 2-D plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    /// Displayed size, px.
+    pub size: (u32, u32),
+    /// The x range, data units.
+    pub x_range: (f64, f64),
+    /// The y range, data units.
+    pub y_range: (f64, f64),
+    /// The x-axis title, with unit.
+    pub x_label: String,
+    /// The y-axis title, with unit.
+    pub y_label: String,
+    /// Data lines, drawn in order.
+    pub lines: Vec<Line>,
+    /// Reference lines.
+    pub guides: Vec<Guide>,
+    /// Marked points.
+    pub dots: Vec<Dot>,
+    /// Widen one range so that a unit is as long on both axes (for orbits).
+    pub equal_aspect: bool,
+    /// A remark shown at the top right (e.g. that the axes are not to scale).
+    pub note: Option<String>,
+}
+
+impl Plot {
+    /// An empty 800 × 450 time-series plot.
+    pub fn new(x_range: (f64, f64), y_range: (f64, f64), x_label: &str, y_label: &str) -> Self {
+        Self {
+            size: (800, 450),
+            x_range,
+            y_range,
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            lines: vec![],
+            guides: vec![],
+            dots: vec![],
+            equal_aspect: false,
+            note: None,
+        }
+    }
+
+    /// The same plot, square-ish and with equal axis scales: for traces in a plane.
+    pub fn orbit(x_range: (f64, f64), y_range: (f64, f64), x_label: &str, y_label: &str) -> Self {
+        Self { size: (560, 540), equal_aspect: true, ..Self::new(x_range, y_range, x_label, y_label) }
+    }
+}
+
+/// Layout at 1×, px.
+const TOP_WITH_LEGEND: f64 = 34.0;
+const TOP_PLAIN: f64 = 14.0;
+const RIGHT: f64 = 22.0;
+const BOTTOM: f64 = 8.0;
+const X_LABEL_AREA: f64 = 48.0;
+const Y_LABEL_AREA: f64 = 70.0;
+
+fn s(px: f64) -> i32 {
+    (px * SCALE).round() as i32
+}
+
+fn font(size: f64) -> TextStyle<'static> {
+    TextStyle::from((FONT, size * SCALE).into_font()).color(&INK)
+}
+
+/// A tick label: at most 4 significant decimals, no trailing zeros, a real minus sign.
+pub fn tick(value: f64) -> String {
+    let text = format!("{:.4}", if value.abs() < 1e-12 { 0.0 } else { value });
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    text.replace('-', "\u{2212}")
+}
+
+/// The plot area's size in px at 1×.
+fn plot_area(plot: &Plot, top: f64) -> (f64, f64) {
+    (plot.size.0 as f64 - Y_LABEL_AREA - RIGHT, plot.size.1 as f64 - X_LABEL_AREA - top - BOTTOM)
+}
+
+/// Ranges widened so that one unit has the same length on both axes.
+fn equalised(plot: &Plot, top: f64) -> ((f64, f64), (f64, f64)) {
+    let ((x0, x1), (y0, y1)) = (plot.x_range, plot.y_range);
+    if !plot.equal_aspect {
+        return ((x0, x1), (y0, y1));
+    }
+    let (w, h) = plot_area(plot, top);
+    let (ux, uy) = ((x1 - x0) / w, (y1 - y0) / h);
+    if ux > uy {
+        let (mid, half) = (0.5 * (y0 + y1), 0.5 * ux * h);
+        ((x0, x1), (mid - half, mid + half))
+    } else {
+        let (mid, half) = (0.5 * (x0 + x1), 0.5 * uy * w);
+        ((mid - half, mid + half), (y0, y1))
+    }
+}
+
+/// The parts of a polyline inside the rectangle, each a polyline, with the crossing points
+/// of the border added (Liang–Barsky on each segment).
+pub fn clip(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let inside = |p: (f64, f64)| p.0 >= x.0 && p.0 <= x.1 && p.1 >= y.0 && p.1 <= y.1;
+    let mut runs: Vec<Vec<(f64, f64)>> = vec![];
+    let mut current: Vec<(f64, f64)> = vec![];
+    for pair in points.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let mut visible = true;
+        for (p, q) in [(-dx, a.0 - x.0), (dx, x.1 - a.0), (-dy, a.1 - y.0), (dy, y.1 - a.1)] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    visible = false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 { t0 = t0.max(r) } else { t1 = t1.min(r) }
+            }
+        }
+        if !visible || t0 > t1 {
+            if current.len() > 1 {
+                runs.push(std::mem::take(&mut current));
+            }
+            current.clear();
+            continue;
+        }
+        let start = if t0 > 0.0 { (a.0 + t0 * dx, a.1 + t0 * dy) } else { a };
+        let end = if t1 < 1.0 { (a.0 + t1 * dx, a.1 + t1 * dy) } else { b };
+        if current.is_empty() {
+            current.push(start);
+        }
+        current.push(end);
+        if t1 < 1.0 || !inside(b) {
+            runs.push(std::mem::take(&mut current));
+        }
+    }
+    if current.len() > 1 {
+        runs.push(current);
+    }
+    if points.len() == 1 && inside(points[0]) {
+        runs.push(points.to_vec());
+    }
+    runs
+}
+
+/// Ramer–Douglas–Peucker: the points of a polyline that keep it within `tolerance` (px).
+pub fn simplify(points: &[(f64, f64)], tolerance: f64) -> Vec<(f64, f64)> {
+    if points.len() < 3 {
+        return points.to_vec();
+    }
+    let mut keep = vec![false; points.len()];
+    keep[0] = true;
+    keep[points.len() - 1] = true;
+    let mut stack = vec![(0, points.len() - 1)];
+    while let Some((first, last)) = stack.pop() {
+        let (a, b) = (points[first], points[last]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let length = dx.hypot(dy);
+        let (mut worst, mut index) = (0.0, first);
+        for (i, p) in points.iter().enumerate().take(last).skip(first + 1) {
+            let d = if length == 0.0 { (p.0 - a.0).hypot(p.1 - a.1) } else { ((p.0 - a.0) * dy - (p.1 - a.1) * dx).abs() / length };
+            if d > worst {
+                worst = d;
+                index = i;
+            }
+        }
+        if worst > tolerance {
+            keep[index] = true;
+            stack.push((first, index));
+            stack.push((index, last));
+        }
+    }
+    points.iter().zip(keep).filter(|(_, k)| *k).map(|(p, _)| *p).collect()
+}
+
+/// A polyline cut into dashes of `dash` px separated by `gap` px (pixel coordinates).
+fn dashes(points: &[(f64, f64)], dash: f64, gap: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out = vec![];
+    let mut current = vec![points[0]];
+    let (mut on, mut left) = (true, dash);
+    for pair in points.windows(2) {
+        let (mut a, b) = (pair[0], pair[1]);
+        let mut remaining = (b.0 - a.0).hypot(b.1 - a.1);
+        while remaining > left {
+            let f = left / remaining;
+            let cut = (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
+            if on {
+                current.push(cut);
+                out.push(std::mem::take(&mut current));
+            } else {
+                current = vec![cut];
+            }
+            remaining -= left;
+            a = cut;
+            on = !on;
+            left = if on { dash } else { gap };
+        }
+        left -= remaining;
+        if on {
+            current.push(b);
+        }
+    }
+    if on && current.len() > 1 {
+        out.push(current);
+    }
+    out
+}
+
+/// Draws a pixel-space polyline (already at 3×) on the root area.
+fn stroke(root: &DrawingArea<SVGBackend, Shift>, pixels: &[(f64, f64)], color: RGBColor, width: f64, dashed: bool) {
+    let pixels = simplify(pixels, 0.25 * SCALE);
+    let pieces = if dashed { dashes(&pixels, 7.0 * SCALE, 5.0 * SCALE) } else { vec![pixels] };
+    for piece in pieces {
+        let path: Vec<(i32, i32)> = piece.iter().map(|p| (p.0.round() as i32, p.1.round() as i32)).collect();
+        root.draw(&PathElement::new(path, color.stroke_width((width * SCALE).round() as u32))).expect("drawing into a string cannot fail");
+    }
+}
+
+/// Estimated width of a text at a font size, px at 1× (plotters cannot measure SVG text).
+fn text_width(text: &str, size: f64) -> f64 {
+    text.chars().count() as f64 * 0.56 * size
+}
+
+/// Renders a 2-D plot to an SVG document. `title` becomes its `<title>`, `description` its
+/// `<desc>`: the text alternative of the figure.
+pub fn render(plot: &Plot, title: &str, description: &str) -> String {
+    let labelled: Vec<&Line> = plot.lines.iter().filter(|l| l.label.is_some()).collect();
+    let top = if labelled.is_empty() && plot.note.is_none() { TOP_PLAIN } else { TOP_WITH_LEGEND };
+    let (x_range, y_range) = equalised(plot, top);
+    let mut svg = String::new();
+    {
+        let size = ((plot.size.0 as f64 * SCALE) as u32, (plot.size.1 as f64 * SCALE) as u32);
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).expect("drawing into a string cannot fail");
+        let mut chart = ChartBuilder::on(&root)
+            .margin_top(s(top))
+            .margin_right(s(RIGHT))
+            .margin_bottom(s(BOTTOM))
+            .x_label_area_size(s(X_LABEL_AREA))
+            .y_label_area_size(s(Y_LABEL_AREA))
+            .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
+            .expect("the ranges are finite and non-empty");
+        let formatter = |v: &f64| tick(*v);
+        chart
+            .configure_mesh()
+            .x_desc(plot.x_label.as_str())
+            .y_desc(plot.y_label.as_str())
+            .axis_desc_style(font(16.0))
+            .label_style(font(14.0))
+            .x_label_formatter(&formatter)
+            .y_label_formatter(&formatter)
+            .x_labels(if plot.size.0 < 600 { 7 } else { 11 })
+            .y_labels(if plot.size.1 < 500 && !plot.equal_aspect { 7 } else { 9 })
+            .bold_line_style(GRID.stroke_width(s(1.0) as u32))
+            .light_line_style(GRID_LIGHT.stroke_width(s(1.0) as u32))
+            .max_light_lines(1)
+            .axis_style(INK.stroke_width(s(1.0) as u32))
+            .set_all_tick_mark_size(s(5.0))
+            .draw()
+            .expect("drawing into a string cannot fail");
+        // backend_coord rounds to whole pixels; map exactly from the corners instead.
+        let (x0, y0) = chart.backend_coord(&(x_range.0, y_range.0));
+        let (x1, y1) = chart.backend_coord(&(x_range.1, y_range.1));
+        let to_pixels = |p: &(f64, f64)| {
+            let fx = (p.0 - x_range.0) / (x_range.1 - x_range.0);
+            let fy = (p.1 - y_range.0) / (y_range.1 - y_range.0);
+            (x0 as f64 + fx * (x1 - x0) as f64, y0 as f64 + fy * (y1 - y0) as f64)
+        };
+        for guide in &plot.guides {
+            let (a, b, label, anchor) = match guide {
+                Guide::Vertical(x, label) => ((*x, y_range.0), (*x, y_range.1), label, Pos::new(HPos::Left, VPos::Top)),
+                Guide::Horizontal(y, label) => ((x_range.0, *y), (x_range.1, *y), label, Pos::new(HPos::Right, VPos::Bottom)),
+            };
+            for run in clip(&[a, b], x_range, y_range) {
+                let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
+                stroke(&root, &pixels, GREY, 1.5, true);
+                let at = match guide {
+                    Guide::Vertical(..) => (pixels[1].0 + 5.0 * SCALE, pixels[1].1.min(pixels[0].1) + 5.0 * SCALE),
+                    Guide::Horizontal(..) => (pixels[1].0.max(pixels[0].0) - 6.0 * SCALE, pixels[0].1 - 4.0 * SCALE),
+                };
+                root.draw(&Text::new(label.clone(), (at.0 as i32, at.1 as i32), font(14.0).color(&GREY).pos(anchor))).expect("drawing into a string cannot fail");
+            }
+        }
+        for line in &plot.lines {
+            for run in clip(&line.points, x_range, y_range) {
+                let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
+                stroke(&root, &pixels, line.color, line.width, line.dashed);
+            }
+        }
+        for dot in &plot.dots {
+            let p = to_pixels(&dot.at);
+            let centre = (p.0.round() as i32, p.1.round() as i32);
+            root.draw(&Circle::new(centre, s(4.0), dot.color.filled())).expect("drawing into a string cannot fail");
+            root.draw(&Circle::new(centre, s(4.0), WHITE.stroke_width(s(1.0) as u32))).expect("drawing into a string cannot fail");
+            let at = (centre.0 + s(8.0), centre.1);
+            root.draw(&Text::new(dot.label.clone(), at, font(14.0).pos(Pos::new(HPos::Left, VPos::Center)))).expect("drawing into a string cannot fail");
+        }
+        // The legend strip above the plot area, left-aligned with it.
+        let mut x = Y_LABEL_AREA;
+        let y = top * 0.5;
+        for line in labelled {
+            let label = line.label.as_deref().unwrap_or_default();
+            let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
+            stroke(&root, &segment, line.color, line.width.max(2.0), line.dashed);
+            root.draw(&Text::new(label.to_string(), (s(x + 32.0), s(y)), font(15.0).pos(Pos::new(HPos::Left, VPos::Center)))).expect("drawing into a string cannot fail");
+            x += 32.0 + text_width(label, 15.0) + 22.0;
+        }
+        if let Some(note) = &plot.note {
+            let right = plot.size.0 as f64 - RIGHT;
+            root.draw(&Text::new(note.clone(), (s(right), s(y)), font(14.0).color(&GREY).pos(Pos::new(HPos::Right, VPos::Center)))).expect("drawing into a string cannot fail");
+        }
+        root.present().expect("drawing into a string cannot fail");
+    }
+    finish(svg, plot.size, title, description)
+}
+
+/// Escapes text for XML.
+pub fn xml_escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// The last touches on plotters' SVG: displayed size 1×, a title and description for
+/// screen readers, round line joins, one font declaration.
+pub fn finish(svg: String, size: (u32, u32), title: &str, description: &str) -> String {
+    let (w3, h3) = ((size.0 as f64 * SCALE) as u32, (size.1 as f64 * SCALE) as u32);
+    let svg = svg.replacen(&format!("width=\"{w3}\" height=\"{h3}\""), &format!("width=\"{}\" height=\"{}\" role=\"img\"", size.0, size.1), 1);
+    let head_end = svg.find('>').map(|i| i + 1).unwrap_or(0);
+    let (head, body) = svg.split_at(head_end);
+    let extra = format!(
+        "\n<title>{}</title>\n<desc>{}</desc>\n<style>text {{ font-family: {FONT}; }} polyline {{ stroke-linejoin: round; stroke-linecap: round; }}</style>",
+        xml_escape(title),
+        xml_escape(description)
+    );
+    let mut out = String::with_capacity(svg.len() + extra.len());
+    out.push_str(head);
+    out.push_str(&extra);
+    out.push_str(body);
+    if !out.ends_with('\n') {
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_are_trimmed_and_use_a_real_minus() {
+        assert_eq!(tick(2.5), "2.5");
+        assert_eq!(tick(-3.0), "\u{2212}3");
+        assert_eq!(tick(0.125), "0.125");
+        assert_eq!(tick(-1e-15), "0");
+    }
+
+    #[test]
+    fn clipping_keeps_the_inside_and_adds_the_border_crossings() {
+        let runs = clip(&[(-1.0, 0.5), (0.5, 0.5), (2.0, 0.5)], (0.0, 1.0), (0.0, 1.0));
+        assert_eq!(runs, vec![vec![(0.0, 0.5), (0.5, 0.5), (1.0, 0.5)]]);
+        let runs = clip(&[(0.5, 0.5), (0.5, 2.0), (0.6, 0.5)], (0.0, 1.0), (0.0, 1.0));
+        assert_eq!(runs.len(), 2);
+    }
+
+    #[test]
+    fn simplification_keeps_corners_and_drops_collinear_points() {
+        let pts = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, 1.0)];
+        assert_eq!(simplify(&pts, 0.1), vec![(0.0, 0.0), (2.0, 0.0), (2.0, 1.0)]);
+    }
+
+    #[test]
+    fn dashes_alternate_along_the_line() {
+        let d = dashes(&[(0.0, 0.0), (30.0, 0.0)], 7.0, 5.0);
+        assert_eq!(d.len(), 3);
+        assert_eq!(d[0], vec![(0.0, 0.0), (7.0, 0.0)]);
+        assert_eq!(d[1], vec![(12.0, 0.0), (19.0, 0.0)]);
+    }
+}
