@@ -11,7 +11,11 @@ fn root() -> PathBuf {
 fn every_committed_figure_matches_a_fresh_render() {
     let figures = dumbbell_figures::all().expect("every figure renders");
     let problems = dumbbell_figures::stale(&figures, &root().join("book/figures"));
-    assert!(problems.is_empty(), "stale figures (run `cargo xtask figures`):\n  {}", problems.join("\n  "));
+    assert!(
+        problems.is_empty(),
+        "stale figures (run `cargo xtask figures`):\n  {}",
+        problems.join("\n  ")
+    );
 }
 
 #[test]
@@ -26,7 +30,9 @@ fn figure_references(markdown: &str) -> Vec<String> {
     let mut found = vec![];
     for (i, _) in markdown.match_indices("figures/") {
         let rest = &markdown[i..];
-        let end = rest.find(|c: char| c == ')' || c == '}' || c == '"' || c.is_whitespace()).unwrap_or(rest.len());
+        let end = rest
+            .find(|c: char| c == ')' || c == '}' || c == '"' || c.is_whitespace())
+            .unwrap_or(rest.len());
         found.push(rest[..end].to_string());
     }
     found
@@ -49,7 +55,10 @@ fn every_figure_the_book_references_exists() {
         let text = std::fs::read_to_string(&chapter).unwrap();
         for reference in figure_references(&text) {
             if !root().join("book").join(&reference).exists() {
-                missing.push(format!("{}: {reference}", chapter.file_name().unwrap().to_string_lossy()));
+                missing.push(format!(
+                    "{}: {reference}",
+                    chapter.file_name().unwrap().to_string_lossy()
+                ));
             }
         }
     }
@@ -60,7 +69,11 @@ fn every_figure_the_book_references_exists() {
 fn every_rendered_figure_is_shown_in_the_book() {
     let figures = dumbbell_figures::all().expect("every figure renders");
     let text: String = chapters().iter().map(|c| std::fs::read_to_string(c).unwrap()).collect();
-    let unshown: Vec<&str> = figures.iter().map(|f| f.id.as_str()).filter(|id| !text.contains(&format!("{{{{#include figures/{id}.md}}}}"))).collect();
+    let unshown: Vec<&str> = figures
+        .iter()
+        .map(|f| f.id.as_str())
+        .filter(|id| !text.contains(&format!("{{{{#include figures/{id}.md}}}}")))
+        .collect();
     assert!(unshown.is_empty(), "figures that no chapter includes: {unshown:?}");
 }
 

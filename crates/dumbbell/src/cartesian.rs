@@ -30,6 +30,7 @@ pub trait Model {
 /// The applied acceleration of the far model, m/s² (F.8.12):
 /// f = (−ω² x, 2ω ż, 3ω² z − 2ω ẏ): tidal gravity plus the frame term, centrifugal and
 /// Coriolis accelerations, to first order in r1/b.
+#[inline]
 pub fn applied_acceleration_far(orbit: &Orbit, u: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     let w = orbit.rate();
     Vector3::new(-w * w * u.x, 2.0 * w * v.z, 3.0 * w * w * u.z - 2.0 * w * v.y)
@@ -39,6 +40,7 @@ pub fn applied_acceleration_far(orbit: &Orbit, u: &Vector3<f64>, v: &Vector3<f64
 // ANCHOR: multiplier
 /// The Lagrange multiplier λ = T/(m1 r1), s⁻²: λ = (|v|² + u·f)/r1², from differentiating the
 /// constraint |u|² = r1² twice. Regular everywhere on the sphere.
+#[inline]
 pub fn multiplier(r1: f64, u: &Vector3<f64>, v: &Vector3<f64>, f: &Vector3<f64>) -> f64 {
     (v.norm_squared() + u.dot(f)) / (r1 * r1)
 }
@@ -46,6 +48,7 @@ pub fn multiplier(r1: f64, u: &Vector3<f64>, v: &Vector3<f64>, f: &Vector3<f64>)
 
 // ANCHOR: constrained_acceleration
 /// The acceleration of m1, ü = f − λu (m/s²), and the multiplier λ (s⁻²), for any model.
+#[inline]
 pub fn constrained_acceleration<M: Model + ?Sized>(
     model: &M,
     u: &Vector3<f64>,
@@ -103,6 +106,7 @@ pub fn tension_from_x(dumbbell: &Dumbbell, orbit: &Orbit, x: f64, x_ddot: f64) -
 /// The Jacobi integral of the far model per unit mass, J/kg:
 /// J = ½ |v|² + ½ ω² (x² − 3 z²). Coriolis forces and the stick do no work, and the rest of
 /// f derives from the potential ½ ω² (x² − 3 z²), so J is constant on every solution.
+#[inline]
 pub fn jacobi_integral(orbit: &Orbit, u: &Vector3<f64>, v: &Vector3<f64>) -> f64 {
     let w = orbit.rate();
     0.5 * v.norm_squared() + 0.5 * w * w * (u.x * u.x - 3.0 * u.z * u.z)
@@ -130,6 +134,7 @@ impl Model for FarModel {
     fn orbit(&self) -> &Orbit {
         &self.orbit
     }
+    #[inline]
     fn applied_acceleration(&self, u: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         applied_acceleration_far(&self.orbit, u, v)
     }
@@ -174,6 +179,7 @@ impl Model for ExactModel {
     fn orbit(&self) -> &Orbit {
         &self.orbit
     }
+    #[inline]
     fn applied_acceleration(&self, u: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         let (gm, b, d) = (self.orbit.gm(), self.orbit.radius(), &self.dumbbell);
         let tidal = tidal_acceleration(gm, b, u) - tidal_acceleration(gm, b, &d.opposite_end(u));
@@ -221,6 +227,7 @@ impl Model for SeedExactModel {
     fn orbit(&self) -> &Orbit {
         &self.orbit
     }
+    #[inline]
     fn applied_acceleration(&self, u: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         tidal_acceleration(self.orbit.gm(), self.orbit.radius(), u)
             + rotation_terms(&self.orbit, u, v)

@@ -73,47 +73,64 @@ pub enum Error {
 /// Shorthand used throughout the crate.
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// A number as a reader wants to see it: plain for everyday sizes, scientific otherwise.
+fn show(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
+        match *self {
             Error::NonFinite { quantity, value } => {
-                write!(f, "{quantity} must be a finite number, got {value}")
+                write!(f, "{quantity} must be a finite number, got {}", show(value))
             }
             Error::NonPositive { quantity, value } => {
-                write!(f, "{quantity} must be positive, got {value}")
+                write!(f, "{quantity} must be positive, got {}", show(value))
             }
             Error::OutOfRange { quantity, value, valid } => {
-                write!(f, "{quantity} is out of range: got {value}, valid is {valid}")
+                write!(f, "{quantity} is out of range: got {}, valid is {valid}", show(value))
             }
             Error::OffSphere { distance, r1 } => write!(
                 f,
-                "the position of m1 is {distance} m from the centre of mass, but it must lie on \
-                 the sphere of radius r1 = {r1} m (to 1e-9 relative)"
+                "the position of m1 is {} m from the centre of mass, but it must lie on the \
+                 sphere of radius r1 = {} m (to 1e-9 relative)",
+                show(distance),
+                show(r1)
             ),
             Error::NotTangent { radial_velocity, speed } => write!(
                 f,
-                "the velocity of m1 has a radial component {radial_velocity} m/s (speed {speed} \
-                 m/s), but the stick keeps |u| fixed, so the velocity must be tangent to the \
-                 sphere (u·v = 0 to 1e-9 relative)"
+                "the velocity of m1 has a radial component {} m/s (speed {} m/s), but the stick \
+                 keeps |u| fixed, so the velocity must be tangent to the sphere (u·v = 0 to \
+                 1e-9 relative)",
+                show(radial_velocity),
+                show(speed)
             ),
             Error::AtPole { theta } => write!(
                 f,
                 "the spherical form needs 0 < θ < π at least 1e-6 rad from either pole, got \
-                 θ = {theta} rad: at the poles φ is undefined and cot θ diverges; use the \
-                 Cartesian form, which is regular everywhere on the sphere"
+                 θ = {} rad: at the poles φ is undefined and cot θ diverges; use the \
+                 Cartesian form, which is regular everywhere on the sphere",
+                show(theta)
             ),
             Error::StepSizeUnderflow { t, step } => write!(
                 f,
-                "the integrator's step size fell to {step} s at t = {t} s, below the rounding \
-                 of t; the problem is too stiff or singular there for the tolerance asked"
+                "the integrator's step size fell to {} s at t = {} s, below the rounding of t; \
+                 the problem is too stiff or singular there for the tolerance asked",
+                show(step),
+                show(t)
             ),
             Error::TooManySteps { t, max_steps } => write!(
                 f,
-                "the integrator used its budget of {max_steps} steps and stopped at t = {t} s; \
-                 raise the budget or loosen the tolerance"
+                "the integrator used its budget of {max_steps} steps and stopped at t = {} s; \
+                 raise the budget or loosen the tolerance",
+                show(t)
             ),
             Error::NonFiniteDerivative { t } => {
-                write!(f, "the right-hand side returned a non-finite value at t = {t} s")
+                write!(f, "the right-hand side returned a non-finite value at t = {} s", show(t))
             }
         }
     }

@@ -170,7 +170,7 @@ impl CartesianState {
             });
         }
         let z = z2.sqrt();
-        let vz = -(x * vx + y * vy) / z;
+        let vz = 0.0 - (x * vx + y * vy) / z; // 0.0 − … keeps a zero positive
         Self::new(Vector3::new(x, y, z), Vector3::new(vx, vy, vz), r1)
     }
 

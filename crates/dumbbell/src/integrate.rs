@@ -104,17 +104,19 @@ fn rms<const N: usize>(x: &[f64; N]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / N as f64).sqrt()
 }
 
-/// y + h Σ_j a_j k_j over the first `a.len()` stages.
+/// y + h Σ_j a_j k_j over the first `a.len()` stages (skipping the zero coefficients, a
+/// third of DOP853's).
+#[inline]
 fn combine<const N: usize>(y: &[f64; N], h: f64, a: &[f64], k: &[[f64; N]]) -> [f64; N] {
-    let mut out = *y;
-    for (aj, kj) in a.iter().zip(k) {
-        if *aj != 0.0 {
+    let mut sum = [0.0; N];
+    for (&aj, kj) in a.iter().zip(k) {
+        if aj != 0.0 {
             for i in 0..N {
-                out[i] += h * aj * kj[i];
+                sum[i] += aj * kj[i];
             }
         }
     }
-    out
+    std::array::from_fn(|i| y[i] + h * sum[i])
 }
 
 /// The DOP853 integrator, stepping forward from t0 toward t_end.
@@ -269,22 +271,31 @@ impl<S: System<N>, const N: usize> Dop853<S, N> {
             let h = t_new - self.t;
             h_abs = h;
 
-            let mut k = [[0.0; N]; 16];
+            // The stages are computed in place: a rejected attempt is simply overwritten.
+            let k = &mut self.k;
             k[0] = self.f;
             for s in 1..12 {
                 let ys = combine(&self.y, h, &A[s][..s], &k[..s]);
-                k[s] = self.eval(self.t + C[s] * h, &ys)?;
+                let ts = self.t + C[s] * h;
+                self.stats.evaluations += 1;
+                k[s] = checked(self.system.derivative(ts, &ys)?, ts)?;
             }
             let y_new = combine(&self.y, h, &B, &k[..12]);
-            k[12] = self.eval(t_new, &y_new)?;
+            self.stats.evaluations += 1;
+            k[12] = checked(self.system.derivative(t_new, &y_new)?, t_new)?;
 
-            let scale: [f64; N] = std::array::from_fn(|i| {
-                self.tol.atol + self.y[i].abs().max(y_new[i].abs()) * self.tol.rtol
-            });
-            let weighted =
-                |e: &[f64; 13], i: usize| (0..13).map(|j| e[j] * k[j][i]).sum::<f64>() / scale[i];
-            let err5: f64 = (0..N).map(|i| weighted(&E5, i).powi(2)).sum();
-            let err3: f64 = (0..N).map(|i| weighted(&E3, i).powi(2)).sum();
+            let (rtol, atol) = (self.tol.rtol, self.tol.atol);
+            let (mut err5, mut err3) = (0.0, 0.0);
+            for i in 0..N {
+                let scale = atol + self.y[i].abs().max(y_new[i].abs()) * rtol;
+                let (mut e5, mut e3) = (0.0, 0.0);
+                for j in 0..13 {
+                    e5 += E5[j] * k[j][i];
+                    e3 += E3[j] * k[j][i];
+                }
+                err5 += (e5 / scale).powi(2);
+                err3 += (e3 / scale).powi(2);
+            }
             let denominator = err5 + 0.01 * err3;
             let error =
                 if denominator > 0.0 { h * err5 / (denominator * N as f64).sqrt() } else { 0.0 };
@@ -304,8 +315,7 @@ impl<S: System<N>, const N: usize> Dop853<S, N> {
                 self.t = t_new;
                 self.y = y_new;
                 self.y_step_end = y_new;
-                self.f = k[12];
-                self.k = k;
+                self.f = self.k[12];
                 self.dense_ready = false;
                 self.stats.accepted += 1;
                 return Ok(());
@@ -346,6 +356,11 @@ impl<S: System<N>, const N: usize> Dop853<S, N> {
         }
         Ok(DenseOutput { t_old: self.t_old, h, y_old, terms })
     }
+}
+
+/// `f` if every component is finite.
+fn checked<const N: usize>(f: [f64; N], t: f64) -> Result<[f64; N]> {
+    if f.iter().all(|v| v.is_finite()) { Ok(f) } else { Err(Error::NonFiniteDerivative { t }) }
 }
 
 /// The smallest double above t (t finite).

@@ -39,6 +39,7 @@ impl Dumbbell {
     }
 
     /// m1, kg.
+    #[inline]
     pub fn m1(&self) -> f64 {
         self.m1
     }
@@ -49,6 +50,7 @@ impl Dumbbell {
     }
 
     /// r1, m: distance of m1 from the centre of mass.
+    #[inline]
     pub fn r1(&self) -> f64 {
         self.r1
     }
@@ -60,6 +62,7 @@ impl Dumbbell {
 
     /// m1/m2, the factor that maps m1's position, velocity and acceleration onto m2's with a
     /// minus sign (F.1.9–11).
+    #[inline]
     pub fn mass_ratio(&self) -> f64 {
         self.m1 / self.m2
     }
@@ -70,6 +73,7 @@ impl Dumbbell {
     }
 
     /// μ2 = m2/M, dimensionless.
+    #[inline]
     pub fn mu2(&self) -> f64 {
         self.m2 / self.total_mass()
     }
@@ -87,6 +91,7 @@ impl Dumbbell {
 
     /// The position of m2 given m1's, both from the centre of mass: r2 = −(m1/m2) r1 (F.1.9).
     /// The same map takes m1's velocity to m2's (F.1.10) and acceleration to m2's (F.1.11).
+    #[inline]
     pub fn opposite_end(&self, of_m1: &Vector3<f64>) -> Vector3<f64> {
         -self.mass_ratio() * of_m1
     }
@@ -130,16 +135,19 @@ impl Orbit {
     }
 
     /// b, m.
+    #[inline]
     pub fn radius(&self) -> f64 {
         self.radius
     }
 
     /// ω, s⁻¹.
+    #[inline]
     pub fn rate(&self) -> f64 {
         self.rate
     }
 
     /// ω as a vector in Frame S: ω x̂, s⁻¹.
+    #[inline]
     pub fn rate_vector(&self) -> Vector3<f64> {
         Vector3::new(self.rate, 0.0, 0.0)
     }
@@ -150,6 +158,7 @@ impl Orbit {
     }
 
     /// G·M of the central body, m³ s⁻²: ω² b³ (F.5.1).
+    #[inline]
     pub fn gm(&self) -> f64 {
         self.rate * self.rate * self.radius.powi(3)
     }

@@ -1,6 +1,7 @@
-//! The DOP853 integrator as a specification: against SciPy's step counts, against an
-//! independent implementation (`ode_solvers`), against exact solutions and the
-//! high-precision reference values of the numerics notes, and on every error path.
+//! The DOP853 integrator as a specification: against SciPy's step counts, against exact
+//! solutions and the high-precision reference values of the numerics notes, and on every
+//! error path. (The comparison with the independent `ode_solvers` DOP853 lives in the root
+//! package's tests/integrator_reference.rs, beside the benchmark that shares its adapter.)
 
 mod common;
 
@@ -36,60 +37,6 @@ fn it_takes_the_same_steps_as_scipys_dop853() {
                 .unwrap();
             assert_eq!(tr.stats.evaluations, nfev, "tol {tol}");
         }
-    }
-}
-
-#[test]
-fn it_agrees_with_an_independent_dop853() {
-    use ode_solvers::{Dop853 as Reference, OutputType, System as RefSystem, Vector6};
-    struct Far;
-    impl RefSystem<f64, Vector6<f64>> for Far {
-        fn system(&self, _t: f64, y: &Vector6<f64>, dy: &mut Vector6<f64>) {
-            let model = far();
-            let (u, v) = (Vector3::new(y[0], y[1], y[2]), Vector3::new(y[3], y[4], y[5]));
-            let (a, _) = dumbbell::cartesian::constrained_acceleration(&model, &u, &v);
-            *dy = Vector6::new(v.x, v.y, v.z, a.x, a.y, a.z);
-        }
-    }
-    let start = cartesian_north_pole_kick(10.0).unwrap();
-    let (u, v) = (start.position(), start.velocity());
-    // Hairer's own controller settings (safety 0.9, factors 0.333 … 6). Step-end output:
-    // ode_solvers' fixed-grid dense output mis-reports the final grid point (x = −4.4289 at
-    // t = 64 with a 0.5 s grid, where its own step ends give −4.393914254).
-    let y0 = Vector6::new(u.x, u.y, u.z, v.x, v.y, v.z);
-    let mut reference = Reference::from_param(
-        Far,
-        0.0,
-        64.0,
-        0.5,
-        y0,
-        1e-12,
-        1e-12,
-        0.9,
-        0.0,
-        0.333,
-        6.0,
-        64.0,
-        0.0,
-        1_000_000,
-        1000,
-        OutputType::Sparse,
-    );
-    reference.integrate().unwrap();
-    let (ts, ys) = reference.results().get();
-    assert_eq!(*ts.last().unwrap(), 64.0);
-    let theirs = ys.last().unwrap();
-    let ours = simulate(&far(), &start, &[0.0, 64.0], &Options::with_tolerance(1e-12).unwrap())
-        .unwrap()
-        .samples[1];
-    for i in 0..3 {
-        assert!(
-            (ours.position[i] - theirs[i]).abs() < 1e-9,
-            "x{i}: {} vs {}",
-            ours.position[i],
-            theirs[i]
-        );
-        assert!((ours.velocity[i] - theirs[i + 3]).abs() < 1e-9, "v{i}");
     }
 }
 

@@ -26,7 +26,10 @@ fn xy(samples: &[Sample]) -> Vec<(f64, f64)> {
 }
 
 fn trace_csv(samples: &[Sample]) -> String {
-    csv(&["t", "x", "y", "z"], samples.iter().map(|s| vec![s.t, s.position.x, s.position.y, s.position.z]))
+    csv(
+        &["t", "x", "y", "z"],
+        samples.iter().map(|s| vec![s.t, s.position.x, s.position.y, s.position.z]),
+    )
 }
 
 /// F.10.8: in-plane libration from x = 0, y = 1 m at rest, to half and to a quarter period.
@@ -40,12 +43,22 @@ fn in_plane_traces() -> Result<Vec<Figure>, dumbbell::Error> {
         let samples = run(&start, t_end, 400)?;
         let end = samples.last().expect("samples");
         let max_x = samples.iter().map(|s| s.position.x.abs()).fold(0.0, f64::max);
-        let mut p = Plot::orbit((-1.3, 1.3), (-1.3, 1.3), "x [m] (out of the orbit plane)", "y [m] (along the orbit)");
+        let mut p = Plot::orbit(
+            (-1.3, 1.3),
+            (-1.3, 1.3),
+            "x [m] (out of the orbit plane)",
+            "y [m] (along the orbit)",
+        );
         p.lines.push(Line::new(xy(&samples), BLUE).label("m1 seen from above"));
         p.dots.push(Dot { at: (0.0, 1.0), label: "start, t = 0".into(), color: GREY });
-        p.dots.push(Dot { at: (end.position.x, end.position.y), label: format!("t = {:.3} s", end.t), color: VERMILLION });
+        p.dots.push(Dot {
+            at: (end.position.x, end.position.y),
+            label: format!("t = {:.3} s", end.t),
+            color: VERMILLION,
+        });
         let number = format!("F.10.8{suffix}");
-        let title = format!("Figure {number}: in-plane libration seen from above, to {words} a period");
+        let title =
+            format!("Figure {number}: in-plane libration seen from above, to {words} a period");
         let description = format!(
             "Mass m1 starts at x = 0, y = 1 m at rest and swings along the y axis to y = {:.4} m in {:.4} s; x stays 0.",
             end.position.y, end.t

@@ -3,9 +3,9 @@
 //! Markdown fragment with the image and a caption whose numbers are computed here, never
 //! typed. The chapters include the fragments, so a caption cannot disagree with its figure.
 
+mod cartesian_figures;
 pub mod plot;
 mod spherical_figures;
-mod cartesian_figures;
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -71,7 +71,8 @@ pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
 pub fn write_all(figures: &[Figure], dir: &Path) -> std::io::Result<usize> {
     std::fs::create_dir_all(dir)?;
     let mut written = 0;
-    let wanted: Vec<String> = figures.iter().flat_map(|f| f.files().map(|(name, _)| name)).collect();
+    let wanted: Vec<String> =
+        figures.iter().flat_map(|f| f.files().map(|(name, _)| name)).collect();
     for entry in std::fs::read_dir(dir)? {
         let path = entry?.path();
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_string();

@@ -139,7 +139,11 @@ impl Plot {
 
     /// The same plot, square-ish and with equal axis scales: for traces in a plane.
     pub fn orbit(x_range: (f64, f64), y_range: (f64, f64), x_label: &str, y_label: &str) -> Self {
-        Self { size: (560, 540), equal_aspect: true, ..Self::new(x_range, y_range, x_label, y_label) }
+        Self {
+            size: (560, 540),
+            equal_aspect: true,
+            ..Self::new(x_range, y_range, x_label, y_label)
+        }
     }
 }
 
@@ -250,7 +254,11 @@ pub fn simplify(points: &[(f64, f64)], tolerance: f64) -> Vec<(f64, f64)> {
         let length = dx.hypot(dy);
         let (mut worst, mut index) = (0.0, first);
         for (i, p) in points.iter().enumerate().take(last).skip(first + 1) {
-            let d = if length == 0.0 { (p.0 - a.0).hypot(p.1 - a.1) } else { ((p.0 - a.0) * dy - (p.1 - a.1) * dx).abs() / length };
+            let d = if length == 0.0 {
+                (p.0 - a.0).hypot(p.1 - a.1)
+            } else {
+                ((p.0 - a.0) * dy - (p.1 - a.1) * dx).abs() / length
+            };
             if d > worst {
                 worst = d;
                 index = i;
@@ -299,12 +307,20 @@ fn dashes(points: &[(f64, f64)], dash: f64, gap: f64) -> Vec<Vec<(f64, f64)>> {
 }
 
 /// Draws a pixel-space polyline (already at 3×) on the root area.
-fn stroke(root: &DrawingArea<SVGBackend, Shift>, pixels: &[(f64, f64)], color: RGBColor, width: f64, dashed: bool) {
+fn stroke(
+    root: &DrawingArea<SVGBackend, Shift>,
+    pixels: &[(f64, f64)],
+    color: RGBColor,
+    width: f64,
+    dashed: bool,
+) {
     let pixels = simplify(pixels, 0.25 * SCALE);
     let pieces = if dashed { dashes(&pixels, 7.0 * SCALE, 5.0 * SCALE) } else { vec![pixels] };
     for piece in pieces {
-        let path: Vec<(i32, i32)> = piece.iter().map(|p| (p.0.round() as i32, p.1.round() as i32)).collect();
-        root.draw(&PathElement::new(path, color.stroke_width((width * SCALE).round() as u32))).expect("drawing into a string cannot fail");
+        let path: Vec<(i32, i32)> =
+            piece.iter().map(|p| (p.0.round() as i32, p.1.round() as i32)).collect();
+        root.draw(&PathElement::new(path, color.stroke_width((width * SCALE).round() as u32)))
+            .expect("drawing into a string cannot fail");
     }
 }
 
@@ -360,17 +376,30 @@ pub fn render(plot: &Plot, title: &str, description: &str) -> String {
         };
         for guide in &plot.guides {
             let (a, b, label, anchor) = match guide {
-                Guide::Vertical(x, label) => ((*x, y_range.0), (*x, y_range.1), label, Pos::new(HPos::Left, VPos::Top)),
-                Guide::Horizontal(y, label) => ((x_range.0, *y), (x_range.1, *y), label, Pos::new(HPos::Right, VPos::Bottom)),
+                Guide::Vertical(x, label) => {
+                    ((*x, y_range.0), (*x, y_range.1), label, Pos::new(HPos::Left, VPos::Top))
+                }
+                Guide::Horizontal(y, label) => {
+                    ((x_range.0, *y), (x_range.1, *y), label, Pos::new(HPos::Right, VPos::Bottom))
+                }
             };
             for run in clip(&[a, b], x_range, y_range) {
                 let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
                 stroke(&root, &pixels, GREY, 1.5, true);
                 let at = match guide {
-                    Guide::Vertical(..) => (pixels[1].0 + 5.0 * SCALE, pixels[1].1.min(pixels[0].1) + 5.0 * SCALE),
-                    Guide::Horizontal(..) => (pixels[1].0.max(pixels[0].0) - 6.0 * SCALE, pixels[0].1 - 4.0 * SCALE),
+                    Guide::Vertical(..) => {
+                        (pixels[1].0 + 5.0 * SCALE, pixels[1].1.min(pixels[0].1) + 5.0 * SCALE)
+                    }
+                    Guide::Horizontal(..) => {
+                        (pixels[1].0.max(pixels[0].0) - 6.0 * SCALE, pixels[0].1 - 4.0 * SCALE)
+                    }
                 };
-                root.draw(&Text::new(label.clone(), (at.0 as i32, at.1 as i32), font(14.0).color(&GREY).pos(anchor))).expect("drawing into a string cannot fail");
+                root.draw(&Text::new(
+                    label.clone(),
+                    (at.0 as i32, at.1 as i32),
+                    font(14.0).color(&GREY).pos(anchor),
+                ))
+                .expect("drawing into a string cannot fail");
             }
         }
         for line in &plot.lines {
@@ -382,10 +411,17 @@ pub fn render(plot: &Plot, title: &str, description: &str) -> String {
         for dot in &plot.dots {
             let p = to_pixels(&dot.at);
             let centre = (p.0.round() as i32, p.1.round() as i32);
-            root.draw(&Circle::new(centre, s(4.0), dot.color.filled())).expect("drawing into a string cannot fail");
-            root.draw(&Circle::new(centre, s(4.0), WHITE.stroke_width(s(1.0) as u32))).expect("drawing into a string cannot fail");
+            root.draw(&Circle::new(centre, s(4.0), dot.color.filled()))
+                .expect("drawing into a string cannot fail");
+            root.draw(&Circle::new(centre, s(4.0), WHITE.stroke_width(s(1.0) as u32)))
+                .expect("drawing into a string cannot fail");
             let at = (centre.0 + s(8.0), centre.1);
-            root.draw(&Text::new(dot.label.clone(), at, font(14.0).pos(Pos::new(HPos::Left, VPos::Center)))).expect("drawing into a string cannot fail");
+            root.draw(&Text::new(
+                dot.label.clone(),
+                at,
+                font(14.0).pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .expect("drawing into a string cannot fail");
         }
         // The legend strip above the plot area, left-aligned with it.
         let mut x = Y_LABEL_AREA;
@@ -394,12 +430,22 @@ pub fn render(plot: &Plot, title: &str, description: &str) -> String {
             let label = line.label.as_deref().unwrap_or_default();
             let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
             stroke(&root, &segment, line.color, line.width.max(2.0), line.dashed);
-            root.draw(&Text::new(label.to_string(), (s(x + 32.0), s(y)), font(15.0).pos(Pos::new(HPos::Left, VPos::Center)))).expect("drawing into a string cannot fail");
+            root.draw(&Text::new(
+                label.to_string(),
+                (s(x + 32.0), s(y)),
+                font(15.0).pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .expect("drawing into a string cannot fail");
             x += 32.0 + text_width(label, 15.0) + 22.0;
         }
         if let Some(note) = &plot.note {
             let right = plot.size.0 as f64 - RIGHT;
-            root.draw(&Text::new(note.clone(), (s(right), s(y)), font(14.0).color(&GREY).pos(Pos::new(HPos::Right, VPos::Center)))).expect("drawing into a string cannot fail");
+            root.draw(&Text::new(
+                note.clone(),
+                (s(right), s(y)),
+                font(14.0).color(&GREY).pos(Pos::new(HPos::Right, VPos::Center)),
+            ))
+            .expect("drawing into a string cannot fail");
         }
         root.present().expect("drawing into a string cannot fail");
     }
@@ -415,7 +461,11 @@ pub fn xml_escape(text: &str) -> String {
 /// screen readers, round line joins, one font declaration.
 pub fn finish(svg: String, size: (u32, u32), title: &str, description: &str) -> String {
     let (w3, h3) = ((size.0 as f64 * SCALE) as u32, (size.1 as f64 * SCALE) as u32);
-    let svg = svg.replacen(&format!("width=\"{w3}\" height=\"{h3}\""), &format!("width=\"{}\" height=\"{}\" role=\"img\"", size.0, size.1), 1);
+    let svg = svg.replacen(
+        &format!("width=\"{w3}\" height=\"{h3}\""),
+        &format!("width=\"{}\" height=\"{}\" role=\"img\"", size.0, size.1),
+        1,
+    );
     let head_end = svg.find('>').map(|i| i + 1).unwrap_or(0);
     let (head, body) = svg.split_at(head_end);
     let extra = format!(

@@ -32,7 +32,11 @@ pub fn attributes(html: &str) -> Vec<Reference> {
         }
         let Some(close) = rest.find('>') else { break };
         let tag_text = &rest[..close];
-        let tag: String = tag_text.chars().take_while(|c| c.is_ascii_alphanumeric()).collect::<String>().to_ascii_lowercase();
+        let tag: String = tag_text
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric())
+            .collect::<String>()
+            .to_ascii_lowercase();
         for attribute in ["href", "src", "id", "xlink:href"] {
             for quote in ['"', '\''] {
                 let pattern = format!(" {attribute}={quote}");
@@ -40,7 +44,11 @@ pub fn attributes(html: &str) -> Vec<Reference> {
                 while let Some(at) = search.find(&pattern) {
                     let value_start = &search[at + pattern.len()..];
                     let Some(end) = value_start.find(quote) else { break };
-                    found.push(Reference { tag: tag.clone(), attribute: attribute.to_string(), value: unescape(&value_start[..end]) });
+                    found.push(Reference {
+                        tag: tag.clone(),
+                        attribute: attribute.to_string(),
+                        value: unescape(&value_start[..end]),
+                    });
                     search = &value_start[end..];
                 }
             }
@@ -55,7 +63,12 @@ pub fn attributes(html: &str) -> Vec<Reference> {
 }
 
 fn unescape(value: &str) -> String {
-    value.replace("&amp;", "&").replace("&quot;", "\"").replace("&#39;", "'").replace("&lt;", "<").replace("&gt;", ">")
+    value
+        .replace("&amp;", "&")
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
 }
 
 /// The `url(…)` references of a stylesheet.
@@ -81,7 +94,10 @@ pub fn css_urls(css: &str) -> Vec<String> {
 
 /// Whether a reference leaves the book: a scheme or a protocol-relative URL.
 pub fn is_external(value: &str) -> bool {
-    value.starts_with("//") || value.split_once(':').is_some_and(|(scheme, _)| !scheme.is_empty() && scheme.chars().all(|c| c.is_ascii_alphanumeric() || c == '+'))
+    value.starts_with("//")
+        || value.split_once(':').is_some_and(|(scheme, _)| {
+            !scheme.is_empty() && scheme.chars().all(|c| c.is_ascii_alphanumeric() || c == '+')
+        })
 }
 
 /// `relative` resolved against the folder of `page`, without touching the file system.
@@ -100,7 +116,9 @@ fn resolve(page: &Path, relative: &str) -> PathBuf {
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
-    for entry in std::fs::read_dir(dir).map_err(|e| format!("cannot read {}: {e}", dir.display()))? {
+    for entry in
+        std::fs::read_dir(dir).map_err(|e| format!("cannot read {}: {e}", dir.display()))?
+    {
         let path = entry.map_err(|e| e.to_string())?.path();
         if path.is_dir() { walk(&path, out)? } else { out.push(path) }
     }
@@ -111,11 +129,13 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 pub fn check(book: &Path) -> Result<String> {
     let mut files = vec![];
     walk(book, &mut files)?;
-    let pages: Vec<&PathBuf> = files.iter().filter(|p| p.extension().is_some_and(|e| e == "html")).collect();
+    let pages: Vec<&PathBuf> =
+        files.iter().filter(|p| p.extension().is_some_and(|e| e == "html")).collect();
     let mut page_ids: HashMap<PathBuf, BTreeSet<String>> = HashMap::new();
     let mut page_refs = vec![];
     for page in &pages {
-        let html = std::fs::read_to_string(page).map_err(|e| format!("cannot read {}: {e}", page.display()))?;
+        let html = std::fs::read_to_string(page)
+            .map_err(|e| format!("cannot read {}: {e}", page.display()))?;
         page_ids.insert(page.to_path_buf(), ids(&html));
         page_refs.push((page.to_path_buf(), attributes(&html)));
     }
@@ -129,29 +149,47 @@ pub fn check(book: &Path) -> Result<String> {
             let loads = r.tag != "a";
             if is_external(&r.value) {
                 if loads {
-                    problems.insert(format!("{name}: <{} {}> loads {} from the network", r.tag, r.attribute, r.value));
+                    problems.insert(format!(
+                        "{name}: <{} {}> loads {} from the network",
+                        r.tag, r.attribute, r.value
+                    ));
                 }
                 continue;
             }
-            let (path_part, fragment) = r.value.split_once('#').map_or((r.value.as_str(), None), |(p, f)| (p, Some(f)));
+            let (path_part, fragment) =
+                r.value.split_once('#').map_or((r.value.as_str(), None), |(p, f)| (p, Some(f)));
             let path_part = path_part.split('?').next().unwrap_or("");
-            let target = if path_part.is_empty() { page.clone() } else { resolve(&base, path_part) };
+            let target =
+                if path_part.is_empty() { page.clone() } else { resolve(&base, path_part) };
             let target = if target.is_dir() { target.join("index.html") } else { target };
             if !target.exists() {
-                problems.insert(format!("{name}: <{} {}=\"{}\"> points to a missing file", r.tag, r.attribute, r.value));
+                problems.insert(format!(
+                    "{name}: <{} {}=\"{}\"> points to a missing file",
+                    r.tag, r.attribute, r.value
+                ));
                 continue;
             }
-            if loads { resources += 1 } else { links += 1 }
+            if loads {
+                resources += 1
+            } else {
+                links += 1
+            }
             if let Some(fragment) = fragment.filter(|f| !f.is_empty()) {
                 anchors += 1;
-                let known = page_ids.get(&target).is_some_and(|ids| ids.contains(&percent_decode(fragment)));
+                let known = page_ids
+                    .get(&target)
+                    .is_some_and(|ids| ids.contains(&percent_decode(fragment)));
                 if !known {
-                    problems.insert(format!("{name}: link to {} has no anchor #{fragment} there", r.value));
+                    problems.insert(format!(
+                        "{name}: link to {} has no anchor #{fragment} there",
+                        r.value
+                    ));
                 }
             }
         }
     }
-    let stylesheets: Vec<&PathBuf> = files.iter().filter(|p| p.extension().is_some_and(|e| e == "css")).collect();
+    let stylesheets: Vec<&PathBuf> =
+        files.iter().filter(|p| p.extension().is_some_and(|e| e == "css")).collect();
     for sheet in &stylesheets {
         let css = std::fs::read_to_string(sheet).map_err(|e| e.to_string())?;
         let name = sheet.strip_prefix(book).unwrap_or(sheet).display().to_string();
@@ -172,7 +210,11 @@ pub fn check(book: &Path) -> Result<String> {
             stylesheets.len()
         ))
     } else {
-        Err(format!("the built book has {} problem(s):\n  {}", problems.len(), problems.into_iter().collect::<Vec<_>>().join("\n  ")))
+        Err(format!(
+            "the built book has {} problem(s):\n  {}",
+            problems.len(),
+            problems.into_iter().collect::<Vec<_>>().join("\n  ")
+        ))
     }
 }
 
@@ -181,12 +223,13 @@ fn percent_decode(s: &str) -> String {
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
-        if bytes[i] == b'%' && i + 2 < bytes.len() {
-            if let Ok(b) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
-                out.push(b);
-                i += 3;
-                continue;
-            }
+        if bytes[i] == b'%'
+            && i + 2 < bytes.len()
+            && let Ok(b) = u8::from_str_radix(&s[i + 1..i + 3], 16)
+        {
+            out.push(b);
+            i += 3;
+            continue;
         }
         out.push(bytes[i]);
         i += 1;
@@ -202,8 +245,18 @@ mod tests {
     fn it_finds_links_sources_and_ids() {
         let html = r#"<p id="top"><a href="x.html#F.5.7">x</a><img src='f.svg' alt="a"><script src="b.js">if (a<b) {}</script><link rel="stylesheet" href="c.css">"#;
         let refs = attributes(html);
-        let values: Vec<_> = refs.iter().map(|r| (r.tag.as_str(), r.attribute.as_str(), r.value.as_str())).collect();
-        assert_eq!(values, [("p", "id", "top"), ("a", "href", "x.html#F.5.7"), ("img", "src", "f.svg"), ("script", "src", "b.js"), ("link", "href", "c.css")]);
+        let values: Vec<_> =
+            refs.iter().map(|r| (r.tag.as_str(), r.attribute.as_str(), r.value.as_str())).collect();
+        assert_eq!(
+            values,
+            [
+                ("p", "id", "top"),
+                ("a", "href", "x.html#F.5.7"),
+                ("img", "src", "f.svg"),
+                ("script", "src", "b.js"),
+                ("link", "href", "c.css")
+            ]
+        );
     }
 
     #[test]
@@ -218,7 +271,10 @@ mod tests {
     #[test]
     fn it_reads_urls_in_stylesheets() {
         let css = r#"@import "theme.css"; @font-face{src:url(fonts/KaTeX_Main.woff2) format("woff2")} a{background:url('data:image/png;base64,xx')}"#;
-        assert_eq!(css_urls(css), ["fonts/KaTeX_Main.woff2", "data:image/png;base64,xx", "theme.css"]);
+        assert_eq!(
+            css_urls(css),
+            ["fonts/KaTeX_Main.woff2", "data:image/png;base64,xx", "theme.css"]
+        );
     }
 
     #[test]
@@ -227,7 +283,10 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join("a.html"), r#"<h1 id="here">A</h1><a href="a.html#here">ok</a><a href="a.html#gone">bad</a><img src="missing.svg"><script src="https://cdn.example/x.js"></script>"#).unwrap();
         let err = check(&dir).unwrap_err();
-        assert!(err.contains("#gone") && err.contains("missing.svg") && err.contains("cdn.example"), "{err}");
+        assert!(
+            err.contains("#gone") && err.contains("missing.svg") && err.contains("cdn.example"),
+            "{err}"
+        );
         assert!(!err.contains("#here"));
         std::fs::remove_dir_all(&dir).unwrap();
     }

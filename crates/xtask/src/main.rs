@@ -43,7 +43,11 @@ fn main() -> ExitCode {
 
 /// The repository root: two levels above this crate's manifest.
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).ancestors().nth(2).expect("crates/xtask is two levels deep").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .expect("crates/xtask is two levels deep")
+        .to_path_buf()
 }
 
 /// Runs a command to completion, failing with its description if it fails.
@@ -68,7 +72,17 @@ fn done(start: Instant) {
 
 fn render_figures(root: &Path) -> Result<()> {
     let t = step("rendering the figures into book/figures");
-    run(cargo().current_dir(root).args(["run", "--release", "--quiet", "-p", "dumbbell-figures", "--bin", "render-figures", "--", "book/figures"]))?;
+    run(cargo().current_dir(root).args([
+        "run",
+        "--release",
+        "--quiet",
+        "-p",
+        "dumbbell-figures",
+        "--bin",
+        "render-figures",
+        "--",
+        "book/figures",
+    ]))?;
     done(t);
     Ok(())
 }
@@ -79,8 +93,13 @@ fn build_book(root: &Path) -> Result<()> {
     let t = step("building the book into target/book");
     run(tools.mdbook(root).arg("build"))?;
     done(t);
-    eprintln!("\nThe book is at {}; open it in a browser, or serve it with", root.join("target/book/index.html").display());
-    eprintln!("  python3 -m http.server --directory target/book 8000   (then http://localhost:8000)");
+    eprintln!(
+        "\nThe book is at {}; open it in a browser, or serve it with",
+        root.join("target/book/index.html").display()
+    );
+    eprintln!(
+        "  python3 -m http.server --directory target/book 8000   (then http://localhost:8000)"
+    );
     Ok(())
 }
 
@@ -116,13 +135,18 @@ fn link_folder(root: &Path) -> Result<PathBuf> {
         .output()
         .map_err(|e| format!("could not run cargo build: {e}"))?;
     if !output.status.success() {
-        return Err(format!("cargo build -p dumbbell failed:\n{}", String::from_utf8_lossy(&output.stderr)));
+        return Err(format!(
+            "cargo build -p dumbbell failed:\n{}",
+            String::from_utf8_lossy(&output.stderr)
+        ));
     }
     let dir = root.join("target/mdbook-test-deps");
     if dir.exists() {
-        std::fs::remove_dir_all(&dir).map_err(|e| format!("could not empty {}: {e}", dir.display()))?;
+        std::fs::remove_dir_all(&dir)
+            .map_err(|e| format!("could not empty {}: {e}", dir.display()))?;
     }
-    std::fs::create_dir_all(&dir).map_err(|e| format!("could not create {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| format!("could not create {}: {e}", dir.display()))?;
     let stdout = String::from_utf8_lossy(&output.stdout);
     let mut linked = 0;
     for line in stdout.lines().filter(|l| l.contains("\"reason\":\"compiler-artifact\"")) {
@@ -185,9 +209,11 @@ fn screenshots(root: &Path, pages: &[String]) -> Result<()> {
     for page in pages {
         // mdBook picks its dark theme (navy) when the browser prefers a dark colour scheme.
         for (theme, width) in [("light", 1280), ("dark", 1280), ("light", 400), ("dark", 400)] {
-            let name = format!("{}-{theme}-{width}.png", page.trim_end_matches(".html").replace('/', "_"));
+            let name =
+                format!("{}-{theme}-{width}.png", page.trim_end_matches(".html").replace('/', "_"));
             let url = format!("file://{}", book.join(page).display());
-            let profile = std::env::temp_dir().join(format!("xtask-chromium-{}", std::process::id()));
+            let profile =
+                std::env::temp_dir().join(format!("xtask-chromium-{}", std::process::id()));
             let mut chrome = Command::new(chromium);
             if theme == "dark" {
                 chrome.arg("--force-dark-mode");
