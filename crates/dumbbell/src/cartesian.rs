@@ -60,13 +60,15 @@ pub fn constrained_acceleration<M: Model + ?Sized>(
 }
 // ANCHOR_END: constrained_acceleration
 
+// ANCHOR: tension_of_state
 /// The stick tension T = m1 r1 λ, N, for any model.
 pub fn tension_of_state<M: Model + ?Sized>(model: &M, state: &CartesianState) -> f64 {
     let (_, lambda) = constrained_acceleration(model, &state.position(), &state.velocity());
     model.dumbbell().m1() * model.dumbbell().r1() * lambda
 }
+// ANCHOR_END: tension_of_state
 
-// ANCHOR: eliminated
+// ANCHOR: eliminated_residuals
 /// The residuals of the seed's two equations with the tension eliminated (F.8.19), m²/s²:
 /// z ẍ − x z̈ + 4ω² x z − 2ω x ẏ and y ẍ − x ÿ + ω² x y + 2ω x ż. Both vanish on solutions.
 pub fn eliminated_residuals(
@@ -81,7 +83,7 @@ pub fn eliminated_residuals(
         u.y * a.x - u.x * a.y + w * w * u.x * u.y + 2.0 * w * u.x * v.z,
     ]
 }
-// ANCHOR_END: eliminated
+// ANCHOR_END: eliminated_residuals
 
 /// Below this |x|/r1 the seed's tension formula (F.8.20) is refused: it is 0/0 at x = 0.
 pub const TENSION_X_TOLERANCE: f64 = 1e-6;

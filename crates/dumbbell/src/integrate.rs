@@ -427,6 +427,7 @@ impl Direction {
     }
 }
 
+// ANCHOR: locate_crossing
 /// The time in [a, b] where g changes sign, given g(a) and g(b) of opposite signs, found on the
 /// dense output by the Illinois variant of regula falsi to within a few units in the last
 /// place of t.
@@ -472,6 +473,7 @@ pub fn locate_crossing<const N: usize>(
     }
     if ga.abs() < gb.abs() { a } else { b }
 }
+// ANCHOR_END: locate_crossing
 
 /// An event: the times where `g(t, y)` crosses zero in the given direction, optionally
 /// ending the integration after a number of crossings.
@@ -515,6 +517,7 @@ impl Control {
     }
 }
 
+// ANCHOR: solve
 /// Integrates y′ = f(t, y) from `start` = (t0, y0) to t_end with DOP853: the state at each of
 /// `times` (ascending, within [t0, t_end]) from the dense output, and the crossings of each
 /// event located on it. After each step, `project` may return a corrected state (one extra
@@ -606,6 +609,7 @@ pub fn solve<S: System<N>, const N: usize>(
         stats: solver.stats(),
     })
 }
+// ANCHOR_END: solve
 
 #[cfg(test)]
 mod tests {

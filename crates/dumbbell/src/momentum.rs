@@ -16,6 +16,7 @@ pub fn angular_momentum(dumbbell: &Dumbbell, attitude: &Attitude) -> Vector3<f64
 }
 // ANCHOR_END: angular_momentum
 
+// ANCHOR: angular_momentum_of_masses
 /// L(0) = m1 r1 × v1 + m2 r2 × v2 summed over the two masses, kg m²/s (F.2.1): the
 /// definition, against which (F.2.2) is checked.
 pub fn angular_momentum_of_masses(dumbbell: &Dumbbell, state: &CartesianState) -> Vector3<f64> {
@@ -23,6 +24,7 @@ pub fn angular_momentum_of_masses(dumbbell: &Dumbbell, state: &CartesianState) -
     let (u2, v2) = state.opposite_end(dumbbell);
     dumbbell.m1() * u.cross(&v) + dumbbell.m2() * u2.cross(&v2)
 }
+// ANCHOR_END: angular_momentum_of_masses
 
 // ANCHOR: angular_momentum_rate
 /// dL(0)/dt in Frame S, kg m²/s² (F.2.3):

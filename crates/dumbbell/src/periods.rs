@@ -68,6 +68,7 @@ pub fn in_plane_period_measured<M: Model + ?Sized>(
 }
 // ANCHOR_END: in_plane_period_measured
 
+// ANCHOR: out_of_plane_period_measured
 /// The out-of-plane libration "period" measured numerically, s: start at rest at
 /// (r1 sin θ0, 0, r1 cos θ0) and time two successive downward crossings of x = 0. The motion
 /// is not exactly periodic (it drifts out of the plane y = 0), so this is the time between
@@ -79,3 +80,4 @@ pub fn out_of_plane_period_measured<M: Model + ?Sized>(
 ) -> Result<f64> {
     period_along(model, 0, theta0, options)
 }
+// ANCHOR_END: out_of_plane_period_measured

@@ -136,6 +136,7 @@ fn projection(r1: f64) -> impl FnMut(&[f64; 6]) -> Option<[f64; 6]> {
     }
 }
 
+// ANCHOR: sample_times
 /// The times k·dt for k = 0 … round(t_end/dt), s.
 pub fn sample_times(t_end: f64, dt: f64) -> Result<Vec<f64>> {
     let t_end = positive("t_end (end time, s)", t_end)?;
@@ -150,6 +151,7 @@ pub fn sample_times(t_end: f64, dt: f64) -> Result<Vec<f64>> {
     }
     Ok((0..=n as usize).map(|k| k as f64 * dt).collect())
 }
+// ANCHOR_END: sample_times
 
 fn run<M: Model + ?Sized>(
     model: &M,
@@ -191,6 +193,7 @@ pub fn simulate<M: Model + ?Sized>(
 }
 // ANCHOR_END: simulate
 
+// ANCHOR: crossings
 /// The samples at which `g(sample)` crosses zero in `direction`, up to t_end or until
 /// `count` crossings are found, whichever is first.
 pub fn crossings<M: Model + ?Sized>(
@@ -207,6 +210,7 @@ pub fn crossings<M: Model + ?Sized>(
     let solution = run(model, start, t_end, &[], &[event], options)?;
     Ok(solution.crossings[0].iter().map(|(t, y)| Sample::of(model, *t, y)).collect())
 }
+// ANCHOR_END: crossings
 
 /// A sample of the spherical form: time and attitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -217,6 +221,7 @@ pub struct AttitudeSample {
     pub attitude: Attitude,
 }
 
+// ANCHOR: simulate_spherical
 /// Integrates the spherical equations (F.5.7) from `start` at t = 0 and samples them at
 /// `times`. Stops with [`Error::AtPole`] if the motion comes within `POLE_TOLERANCE` of
 /// θ = 0 or π, where the spherical form is singular: integrate the Cartesian form instead.
@@ -242,3 +247,4 @@ pub fn simulate_spherical(
         .map(|(&t, y)| Ok(AttitudeSample { t, attitude: Attitude::new(y[0], y[1], y[2], y[3])? }))
         .collect()
 }
+// ANCHOR_END: simulate_spherical

@@ -7,6 +7,7 @@ use crate::model::{Dumbbell, Orbit};
 use crate::torque::inverse_cube_difference;
 use nalgebra::Vector3;
 
+// ANCHOR: angular_acceleration_from_torque
 /// θ̈ and φ̈ from a total torque N about the centre of mass (N m): (F.2.3) solved for the
 /// second derivatives, θ̈ = N·φ̂/I + sin θ cos θ φ̇² and φ̈ = −(N·θ̂/I + 2 cos θ θ̇ φ̇)/sin θ.
 /// An error at the poles, where sin θ = 0.
@@ -25,8 +26,9 @@ pub fn angular_acceleration_from_torque(
         phi_ddot: -(torque.dot(&e.theta_hat) / i + 2.0 * c * td * pd) / s,
     })
 }
+// ANCHOR_END: angular_acceleration_from_torque
 
-// ANCHOR: equations_of_motion_far
+// ANCHOR: angular_acceleration_far
 /// θ̈ and φ̈ in the far approximation, rad/s² (F.5.7):
 ///
 /// θ̈ = −sin θ cos θ (3ω² − φ̇²) − ω sin θ cos φ (ω cos θ cos φ − 2 sin θ φ̇)
@@ -45,9 +47,9 @@ pub fn angular_acceleration_far(orbit: &Orbit, attitude: &Attitude) -> Result<An
         phi_ddot: -2.0 * ct / st * td * pd + w * cp * (w * sp - 2.0 * td),
     })
 }
-// ANCHOR_END: equations_of_motion_far
+// ANCHOR_END: angular_acceleration_far
 
-// ANCHOR: equations_of_motion_exact
+// ANCHOR: angular_acceleration_exact
 /// θ̈ and φ̈ without the far approximation, rad/s² (F.5.4): the tidal term 3ω² sin θ cos θ
 /// of (F.5.7) becomes −(ω² b⁴ μ2 / r1) sin θ (1/r′1³ − 1/r′2³), which depends on r1/b and on
 /// m1/m2. An error at the poles.
@@ -67,16 +69,20 @@ pub fn angular_acceleration_exact(
         phi_ddot: far.phi_ddot,
     })
 }
-// ANCHOR_END: equations_of_motion_exact
+// ANCHOR_END: angular_acceleration_exact
 
+// ANCHOR: in_plane_libration_rate
 /// The angular frequency of small in-plane libration (φ = π/2), s⁻¹ (F.5.10): linearising
 /// θ̈ + 3ω² sin θ cos θ = 0 gives θ̈ + 3ω² θ = 0, so √3 ω.
 pub fn in_plane_libration_rate(orbit: &Orbit) -> f64 {
     3f64.sqrt() * orbit.rate()
 }
+// ANCHOR_END: in_plane_libration_rate
 
+// ANCHOR: out_of_plane_libration_rate
 /// The angular frequency of small out-of-plane libration (φ = 0), s⁻¹ (F.5.13): at φ = 0
 /// the θ equation reads θ̈ + (2ω)² sin θ cos θ = 0, so 2ω.
 pub fn out_of_plane_libration_rate(orbit: &Orbit) -> f64 {
     2.0 * orbit.rate()
 }
+// ANCHOR_END: out_of_plane_libration_rate

@@ -7,6 +7,7 @@ use crate::gravity::{acceleration, inverse_cube_excess};
 use crate::model::{Dumbbell, Orbit};
 use nalgebra::Vector3;
 
+// ANCHOR: gravity_forces
 /// The force of gravity on each mass, N: F1 = −G M_E m1 r′1/r′1³ and F2 likewise (F.3.2).
 pub fn gravity_forces(
     dumbbell: &Dumbbell,
@@ -16,7 +17,9 @@ pub fn gravity_forces(
     let (r1p, r2p) = earth_to_masses(dumbbell, orbit, u);
     (dumbbell.m1() * acceleration(orbit.gm(), &r1p), dumbbell.m2() * acceleration(orbit.gm(), &r2p))
 }
+// ANCHOR_END: gravity_forces
 
+// ANCHOR: true_torque_by_cross_products
 /// N′(b) = r1 × F1 + r2 × F2, N m, by the cross products of (F.3.3–7).
 pub fn true_torque_by_cross_products(
     dumbbell: &Dumbbell,
@@ -27,7 +30,9 @@ pub fn true_torque_by_cross_products(
     let (f1, f2) = gravity_forces(dumbbell, orbit, &u);
     u.cross(&f1) + dumbbell.opposite_end(&u).cross(&f2)
 }
+// ANCHOR_END: true_torque_by_cross_products
 
+// ANCHOR: true_torque_by_moment_arms
 /// N′(b), N m, from moment arms and the law of sines (F.3.8): |r1 × F1| = r1 F1 sin β1 along
 /// +φ̂ and |r2 × F2| = r2 F2 sin β2 along −φ̂, with F = G M_E m/r′² at the law-of-cosines
 /// distances (F.1.4–7).
@@ -42,7 +47,9 @@ pub fn true_torque_by_moment_arms(
     let f2 = orbit.gm() * dumbbell.m2() / (r2p * r2p);
     (dumbbell.r1() * f1 * sin_b1 - dumbbell.r2() * f2 * sin_b2) * attitude.basis().phi_hat
 }
+// ANCHOR_END: true_torque_by_moment_arms
 
+// ANCHOR: true_torque_by_torque_theorem
 /// N′(b) = N′(0) − b × (F1 + F2), N m, by the torque theorem (F.3.9–10). N′(0), the torque
 /// about the Earth's centre, is computed too, not assumed zero: each force points at it.
 pub fn true_torque_by_torque_theorem(
@@ -56,7 +63,9 @@ pub fn true_torque_by_torque_theorem(
     let about_earth = r1p.cross(&f1) + r2p.cross(&f2);
     about_earth - orbit.radius_vector().cross(&(f1 + f2))
 }
+// ANCHOR_END: true_torque_by_torque_theorem
 
+// ANCHOR: inverse_cube_difference
 /// 1/r′1³ − 1/r′2³, m⁻³, exact and free of cancellation (the bracket of F.3.7).
 pub fn inverse_cube_difference(dumbbell: &Dumbbell, orbit: &Orbit, theta: f64) -> f64 {
     let r_hat = Vector3::new(theta.sin(), 0.0, theta.cos());
@@ -64,6 +73,7 @@ pub fn inverse_cube_difference(dumbbell: &Dumbbell, orbit: &Orbit, theta: f64) -
     inverse_cube_excess(b, &(dumbbell.r1() * r_hat))
         - inverse_cube_excess(b, &(-dumbbell.r2() * r_hat))
 }
+// ANCHOR_END: inverse_cube_difference
 
 // ANCHOR: inverse_cube_difference_far
 /// The far approximation of the bracket, m⁻³ (F.3.12):
@@ -128,6 +138,7 @@ impl FrameMotion {
     }
 }
 
+// ANCHOR: fictitious_torque_on_particle
 /// The fictitious torque about the origin on one particle of mass m at r with velocity v in
 /// the frame, N m (F.4.2):
 /// −m r × [A + ω × (ω × r) + 2 ω × v + ω̇ × r] + V × (m v + ω × m r),
@@ -147,7 +158,9 @@ pub fn fictitious_torque_on_particle(
     -mass * r.cross(&inertial_like)
         + frame.origin_velocity.cross(&(mass * v + w.cross(&(mass * r))))
 }
+// ANCHOR_END: fictitious_torque_on_particle
 
+// ANCHOR: fictitious_torque_general
 /// The fictitious torque on the dumbbell, N m: (F.4.2) summed over both masses (F.4.3–5).
 /// The terms in A and V cancel between the masses because m2 r2 = −m1 r1 and
 /// m2 v2 = −m1 v1, whatever the frame's motion.
@@ -160,6 +173,7 @@ pub fn fictitious_torque_general(
     fictitious_torque_on_particle(frame, dumbbell.m1(), &state.position(), &state.velocity())
         + fictitious_torque_on_particle(frame, dumbbell.m2(), &u2, &v2)
 }
+// ANCHOR_END: fictitious_torque_general
 
 // ANCHOR: fictitious_torque
 /// The fictitious torque in closed form, N m (F.4.11):

@@ -7,6 +7,8 @@
 //!   included), `mdbook test` with the companion crate linked, and a check of the built HTML
 //!   (links, anchors, images, nothing loaded from the network).
 //! - `cargo xtask figures`: render the figures only.
+//! - `cargo xtask snippets [CHAPTER]`: `mdbook test` alone (one chapter, by its title, if
+//!   given), with the companion crate linked: the quick loop while writing a chapter.
 //! - `cargo xtask screenshots [PAGE…]`: headless-Chromium screenshots of built pages, light
 //!   and dark, desktop and phone width, into `target/screenshots`.
 
@@ -26,9 +28,10 @@ fn main() -> ExitCode {
         Some("book") => build_book(&root),
         Some("test") => test_everything(&root),
         Some("figures") => render_figures(&root),
+        Some("snippets") => test_snippets(&root, args.get(1)),
         Some("screenshots") => screenshots(&root, &args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask <book | test | figures | screenshots [PAGE…]>");
+            eprintln!("usage: cargo xtask <book | test | figures | snippets [CHAPTER] | screenshots [PAGE…]>");
             return ExitCode::from(2);
         }
     };
@@ -121,6 +124,20 @@ fn test_everything(root: &Path) -> Result<()> {
     eprintln!("   {report}");
     done(t);
     eprintln!("\nAll tests passed.");
+    Ok(())
+}
+
+fn test_snippets(root: &Path, chapter: Option<&String>) -> Result<()> {
+    let tools = tools::ensure(root)?;
+    let t = step("mdbook test, with the companion crate linked");
+    let link_dir = link_folder(root)?;
+    let mut command = tools.mdbook(root);
+    command.arg("test").arg("-L").arg(&link_dir);
+    if let Some(chapter) = chapter {
+        command.arg("--chapter").arg(chapter);
+    }
+    run(&mut command)?;
+    done(t);
     Ok(())
 }
 
