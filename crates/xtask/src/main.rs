@@ -115,7 +115,9 @@ fn test_everything(root: &Path) -> Result<()> {
 
     let t = step("mdbook test, with the companion crate linked");
     let link_dir = link_folder(root)?;
-    run(tools.mdbook(root).arg("test").arg("-L").arg(&link_dir))?;
+    let outcome = run(tools.mdbook(root).arg("test").arg("-L").arg(&link_dir));
+    let _ = std::fs::remove_dir_all(&link_dir);
+    outcome?;
     done(t);
 
     let t = step("mdbook build and a check of the HTML: links, anchors, images, no network");
@@ -136,7 +138,9 @@ fn test_snippets(root: &Path, chapter: Option<&String>) -> Result<()> {
     if let Some(chapter) = chapter {
         command.arg("--chapter").arg(chapter);
     }
-    run(&mut command)?;
+    let outcome = run(&mut command);
+    let _ = std::fs::remove_dir_all(&link_dir);
+    outcome?;
     done(t);
     Ok(())
 }
@@ -157,7 +161,8 @@ fn link_folder(root: &Path) -> Result<PathBuf> {
             String::from_utf8_lossy(&output.stderr)
         ));
     }
-    let dir = root.join("target/mdbook-test-deps");
+    // One folder per run, so that two runs at once cannot pull it from under each other.
+    let dir = root.join(format!("target/mdbook-test-deps/{}", std::process::id()));
     if dir.exists() {
         std::fs::remove_dir_all(&dir)
             .map_err(|e| format!("could not empty {}: {e}", dir.display()))?;
