@@ -221,6 +221,20 @@ pub struct AttitudeSample {
     pub attitude: Attitude,
 }
 
+/// The first-order spherical system y = (θ, φ, θ̇, φ̇) of (F.5.7): an error at the poles.
+fn spherical_system(orbit: &Orbit) -> impl FnMut(f64, &[f64; 4]) -> Result<[f64; 4]> + '_ {
+    move |_t: f64, y: &[f64; 4]| -> Result<[f64; 4]> {
+        let attitude = Attitude::new(y[0], y[1], y[2], y[3])?;
+        let AngularAcceleration { theta_ddot, phi_ddot } =
+            angular_acceleration_far(orbit, &attitude)?;
+        Ok([y[2], y[3], theta_ddot, phi_ddot])
+    }
+}
+
+fn attitude_sample(t: f64, y: &[f64; 4]) -> Result<AttitudeSample> {
+    Ok(AttitudeSample { t, attitude: Attitude::new(y[0], y[1], y[2], y[3])? })
+}
+
 // ANCHOR: simulate_spherical
 /// Integrates the spherical equations (F.5.7) from `start` at t = 0 and samples them at
 /// `times`. Stops with [`Error::AtPole`] if the motion comes within `POLE_TOLERANCE` of
@@ -231,20 +245,35 @@ pub fn simulate_spherical(
     times: &[f64],
     options: &Options,
 ) -> Result<Vec<AttitudeSample>> {
-    let system = |_t: f64, y: &[f64; 4]| -> Result<[f64; 4]> {
-        let attitude = Attitude::new(y[0], y[1], y[2], y[3])?;
-        let AngularAcceleration { theta_ddot, phi_ddot } =
-            angular_acceleration_far(orbit, &attitude)?;
-        Ok([y[2], y[3], theta_ddot, phi_ddot])
-    };
     start.off_pole()?;
     let y0 = [start.theta(), start.phi(), start.theta_dot(), start.phi_dot()];
     let t_end = times.last().copied().unwrap_or(0.0);
-    let solution = solve(system, (0.0, y0), t_end, options.control(), times, &[], |_| None)?;
-    times
-        .iter()
-        .zip(&solution.outputs)
-        .map(|(&t, y)| Ok(AttitudeSample { t, attitude: Attitude::new(y[0], y[1], y[2], y[3])? }))
-        .collect()
+    let solution =
+        solve(spherical_system(orbit), (0.0, y0), t_end, options.control(), times, &[], |_| None)?;
+    times.iter().zip(&solution.outputs).map(|(&t, y)| attitude_sample(t, y)).collect()
 }
 // ANCHOR_END: simulate_spherical
+
+/// The samples of the spherical form (F.5.7) at which `g(sample)` crosses zero in
+/// `direction`, up to t_end or until `count` crossings are found.
+pub fn spherical_crossings(
+    orbit: &Orbit,
+    start: &Attitude,
+    t_end: f64,
+    g: impl Fn(&Attitude) -> f64,
+    direction: Direction,
+    count: Option<usize>,
+    options: &Options,
+) -> Result<Vec<AttitudeSample>> {
+    start.off_pole()?;
+    let y0 = [start.theta(), start.phi(), start.theta_dot(), start.phi_dot()];
+    // The event function sees states that passed the system's checks, hence finite.
+    let event_fn =
+        |_t: f64, y: &[f64; 4]| Attitude::new(y[0], y[1], y[2], y[3]).map_or(f64::NAN, |a| g(&a));
+    let event = Event { g: &event_fn, direction, stop_after: count };
+    let solution =
+        solve(spherical_system(orbit), (0.0, y0), t_end, options.control(), &[], &[event], |_| {
+            None
+        })?;
+    solution.crossings[0].iter().map(|(t, y)| attitude_sample(*t, y)).collect()
+}

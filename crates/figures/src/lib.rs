@@ -4,7 +4,9 @@
 //! typed. The chapters include the fragments, so a caption cannot disagree with its figure.
 
 mod cartesian_figures;
+mod geometry_figure;
 pub mod plot;
+pub mod sketch;
 mod spherical_figures;
 
 use std::fmt::Write as _;
@@ -49,6 +51,49 @@ impl Figure {
     }
 }
 
+/// The file stem of a figure number: `F.7.4a` → `f07-04a`.
+pub fn file_id(number: &str) -> String {
+    let rest = number.trim_start_matches("F.");
+    let (section, figure) = rest.split_once('.').expect("numbers look like F.n.m");
+    let digits: String = figure.chars().take_while(char::is_ascii_digit).collect();
+    let suffix = &figure[digits.len()..];
+    format!(
+        "f{:02}-{:02}{suffix}",
+        section.parse::<u32>().expect("a section number"),
+        digits.parse::<u32>().expect("a figure number")
+    )
+}
+
+/// A number with `decimals` decimals and a real minus sign, for captions.
+pub fn minus(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    // "-0.0" reads as zero.
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        text.trim_start_matches('-').to_string()
+    } else {
+        text.replace('-', "\u{2212}")
+    }
+}
+
+/// A polyline broken where its second coordinate jumps by more than half of `period` (an
+/// angle wrapping round), so that no line is drawn across the jump.
+pub fn wrapped_runs(points: &[(f64, f64)], period: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut runs = vec![];
+    let mut current: Vec<(f64, f64)> = vec![];
+    for &p in points {
+        if let Some(&last) = current.last()
+            && (p.1 - last.1).abs() > 0.5 * period
+        {
+            runs.push(std::mem::take(&mut current));
+        }
+        current.push(p);
+    }
+    if !current.is_empty() {
+        runs.push(current);
+    }
+    runs
+}
+
 /// A CSV table: a header and rows, full precision (Rust's shortest round-trip form).
 pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String {
     let mut out = header.join(",");
@@ -60,9 +105,29 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
     out
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figure_numbers_become_sortable_file_names() {
+        assert_eq!(file_id("F.7.4a"), "f07-04a");
+        assert_eq!(file_id("F.10.11"), "f10-11");
+        assert_eq!(file_id("F.1.1"), "f01-01");
+    }
+
+    #[test]
+    fn wrapped_angles_are_not_joined_across_the_jump() {
+        let runs =
+            wrapped_runs(&[(0.0, 6.0), (1.0, 6.2), (2.0, 0.1), (3.0, 0.3)], std::f64::consts::TAU);
+        assert_eq!(runs, vec![vec![(0.0, 6.0), (1.0, 6.2)], vec![(2.0, 0.1), (3.0, 0.3)]]);
+    }
+}
+
 /// Every figure of the book, in book order.
 pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
-    let mut figures = spherical_figures::all()?;
+    let mut figures = vec![geometry_figure::figure()?];
+    figures.extend(spherical_figures::all()?);
     figures.extend(cartesian_figures::all()?);
     Ok(figures)
 }

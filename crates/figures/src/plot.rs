@@ -33,7 +33,8 @@ pub const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
 pub const GREY: RGBColor = RGBColor(0x6E, 0x6E, 0x6E);
 const GRID: RGBColor = RGBColor(0xD9, 0xD9, 0xD9);
 const GRID_LIGHT: RGBColor = RGBColor(0xF0, 0xF0, 0xF0);
-const FONT: &str = "DejaVu Sans, Liberation Sans, Arial, Helvetica, sans-serif";
+/// The font list every text uses.
+pub const FONT: &str = "DejaVu Sans, Liberation Sans, Arial, Helvetica, sans-serif";
 
 /// A data line.
 #[derive(Debug, Clone, PartialEq)]
@@ -118,6 +119,8 @@ pub struct Plot {
     pub equal_aspect: bool,
     /// A remark shown at the top right (e.g. that the axes are not to scale).
     pub note: Option<String>,
+    /// A panel title shown at the top left, before the legend (for small multiples).
+    pub panel: Option<String>,
 }
 
 impl Plot {
@@ -134,6 +137,7 @@ impl Plot {
             dots: vec![],
             equal_aspect: false,
             note: None,
+            panel: None,
         }
     }
 
@@ -144,6 +148,18 @@ impl Plot {
             equal_aspect: true,
             ..Self::new(x_range, y_range, x_label, y_label)
         }
+    }
+}
+
+impl Plot {
+    /// How many times longer one metre (one unit) is drawn on the y axis than on the x
+    /// axis, with the plot at its `size`: 1 for equal aspect.
+    pub fn y_stretch(&self) -> f64 {
+        let labelled = self.lines.iter().any(|l| l.label.is_some());
+        let top = if !labelled && self.note.is_none() && self.panel.is_none() { TOP_PLAIN } else { TOP_WITH_LEGEND };
+        let ((x0, x1), (y0, y1)) = equalised(self, top);
+        let (w, h) = plot_area(self, top);
+        (h / (y1 - y0)) / (w / (x1 - x0))
     }
 }
 
@@ -307,7 +323,7 @@ fn dashes(points: &[(f64, f64)], dash: f64, gap: f64) -> Vec<Vec<(f64, f64)>> {
 }
 
 /// Draws a pixel-space polyline (already at 3×) on the root area.
-fn stroke(
+pub(crate) fn stroke_pixels(
     root: &DrawingArea<SVGBackend, Shift>,
     pixels: &[(f64, f64)],
     color: RGBColor,
@@ -332,124 +348,173 @@ fn text_width(text: &str, size: f64) -> f64 {
 /// Renders a 2-D plot to an SVG document. `title` becomes its `<title>`, `description` its
 /// `<desc>`: the text alternative of the figure.
 pub fn render(plot: &Plot, title: &str, description: &str) -> String {
-    let labelled: Vec<&Line> = plot.lines.iter().filter(|l| l.label.is_some()).collect();
-    let top = if labelled.is_empty() && plot.note.is_none() { TOP_PLAIN } else { TOP_WITH_LEGEND };
-    let (x_range, y_range) = equalised(plot, top);
     let mut svg = String::new();
     {
         let size = ((plot.size.0 as f64 * SCALE) as u32, (plot.size.1 as f64 * SCALE) as u32);
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).expect("drawing into a string cannot fail");
-        let mut chart = ChartBuilder::on(&root)
-            .margin_top(s(top))
-            .margin_right(s(RIGHT))
-            .margin_bottom(s(BOTTOM))
-            .x_label_area_size(s(X_LABEL_AREA))
-            .y_label_area_size(s(Y_LABEL_AREA))
-            .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
-            .expect("the ranges are finite and non-empty");
-        let formatter = |v: &f64| tick(*v);
-        chart
-            .configure_mesh()
-            .x_desc(plot.x_label.as_str())
-            .y_desc(plot.y_label.as_str())
-            .axis_desc_style(font(16.0))
-            .label_style(font(14.0))
-            .x_label_formatter(&formatter)
-            .y_label_formatter(&formatter)
-            .x_labels(if plot.size.0 < 600 { 7 } else { 11 })
-            .y_labels(if plot.size.1 < 500 && !plot.equal_aspect { 7 } else { 9 })
-            .bold_line_style(GRID.stroke_width(s(1.0) as u32))
-            .light_line_style(GRID_LIGHT.stroke_width(s(1.0) as u32))
-            .max_light_lines(1)
-            .axis_style(INK.stroke_width(s(1.0) as u32))
-            .set_all_tick_mark_size(s(5.0))
-            .draw()
-            .expect("drawing into a string cannot fail");
-        // backend_coord rounds to whole pixels; map exactly from the corners instead.
-        let (x0, y0) = chart.backend_coord(&(x_range.0, y_range.0));
-        let (x1, y1) = chart.backend_coord(&(x_range.1, y_range.1));
-        let to_pixels = |p: &(f64, f64)| {
-            let fx = (p.0 - x_range.0) / (x_range.1 - x_range.0);
-            let fy = (p.1 - y_range.0) / (y_range.1 - y_range.0);
-            (x0 as f64 + fx * (x1 - x0) as f64, y0 as f64 + fy * (y1 - y0) as f64)
-        };
-        for guide in &plot.guides {
-            let (a, b, label, anchor) = match guide {
-                Guide::Vertical(x, label) => {
-                    ((*x, y_range.0), (*x, y_range.1), label, Pos::new(HPos::Left, VPos::Top))
-                }
-                Guide::Horizontal(y, label) => {
-                    ((x_range.0, *y), (x_range.1, *y), label, Pos::new(HPos::Right, VPos::Bottom))
-                }
-            };
-            for run in clip(&[a, b], x_range, y_range) {
-                let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
-                stroke(&root, &pixels, GREY, 1.5, true);
-                let at = match guide {
-                    Guide::Vertical(..) => {
-                        (pixels[1].0 + 5.0 * SCALE, pixels[1].1.min(pixels[0].1) + 5.0 * SCALE)
-                    }
-                    Guide::Horizontal(..) => {
-                        (pixels[1].0.max(pixels[0].0) - 6.0 * SCALE, pixels[0].1 - 4.0 * SCALE)
-                    }
-                };
-                root.draw(&Text::new(
-                    label.clone(),
-                    (at.0 as i32, at.1 as i32),
-                    font(14.0).color(&GREY).pos(anchor),
-                ))
-                .expect("drawing into a string cannot fail");
-            }
-        }
-        for line in &plot.lines {
-            for run in clip(&line.points, x_range, y_range) {
-                let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
-                stroke(&root, &pixels, line.color, line.width, line.dashed);
-            }
-        }
-        for dot in &plot.dots {
-            let p = to_pixels(&dot.at);
-            let centre = (p.0.round() as i32, p.1.round() as i32);
-            root.draw(&Circle::new(centre, s(4.0), dot.color.filled()))
-                .expect("drawing into a string cannot fail");
-            root.draw(&Circle::new(centre, s(4.0), WHITE.stroke_width(s(1.0) as u32)))
-                .expect("drawing into a string cannot fail");
-            let at = (centre.0 + s(8.0), centre.1);
-            root.draw(&Text::new(
-                dot.label.clone(),
-                at,
-                font(14.0).pos(Pos::new(HPos::Left, VPos::Center)),
-            ))
-            .expect("drawing into a string cannot fail");
-        }
-        // The legend strip above the plot area, left-aligned with it.
-        let mut x = Y_LABEL_AREA;
-        let y = top * 0.5;
-        for line in labelled {
-            let label = line.label.as_deref().unwrap_or_default();
-            let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
-            stroke(&root, &segment, line.color, line.width.max(2.0), line.dashed);
-            root.draw(&Text::new(
-                label.to_string(),
-                (s(x + 32.0), s(y)),
-                font(15.0).pos(Pos::new(HPos::Left, VPos::Center)),
-            ))
-            .expect("drawing into a string cannot fail");
-            x += 32.0 + text_width(label, 15.0) + 22.0;
-        }
-        if let Some(note) = &plot.note {
-            let right = plot.size.0 as f64 - RIGHT;
-            root.draw(&Text::new(
-                note.clone(),
-                (s(right), s(y)),
-                font(14.0).color(&GREY).pos(Pos::new(HPos::Right, VPos::Center)),
-            ))
-            .expect("drawing into a string cannot fail");
-        }
+        draw_plot(&root, plot);
         root.present().expect("drawing into a string cannot fail");
     }
     finish(svg, plot.size, title, description)
+}
+
+/// Renders several plots as small multiples, `columns` to a row, in an SVG of `size` px.
+/// Each plot's own `size` is ignored: it gets an equal share.
+pub fn render_grid(
+    plots: &[Plot],
+    columns: usize,
+    size: (u32, u32),
+    title: &str,
+    description: &str,
+) -> String {
+    let mut svg = String::new();
+    {
+        let pixels = ((size.0 as f64 * SCALE) as u32, (size.1 as f64 * SCALE) as u32);
+        let root = SVGBackend::with_string(&mut svg, pixels).into_drawing_area();
+        root.fill(&WHITE).expect("drawing into a string cannot fail");
+        let rows = plots.len().div_ceil(columns);
+        let areas = root.split_evenly((rows, columns));
+        for (area, plot) in areas.iter().zip(plots) {
+            draw_plot(area, plot);
+        }
+        root.present().expect("drawing into a string cannot fail");
+    }
+    finish(svg, size, title, description)
+}
+
+/// Draws one plot filling `area`.
+fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) {
+    let (w, h) = area.dim_in_pixel();
+    let plot =
+        &Plot { size: ((w as f64 / SCALE) as u32, (h as f64 / SCALE) as u32), ..plot.clone() };
+    let (base_x, base_y) = area.get_base_pixel();
+    let root = area;
+    let labelled: Vec<&Line> = plot.lines.iter().filter(|l| l.label.is_some()).collect();
+    let top = if labelled.is_empty() && plot.note.is_none() && plot.panel.is_none() {
+        TOP_PLAIN
+    } else {
+        TOP_WITH_LEGEND
+    };
+    let (x_range, y_range) = equalised(plot, top);
+    let mut chart = ChartBuilder::on(root)
+        .margin_top(s(top))
+        .margin_right(s(RIGHT))
+        .margin_bottom(s(BOTTOM))
+        .x_label_area_size(s(X_LABEL_AREA))
+        .y_label_area_size(s(Y_LABEL_AREA))
+        .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
+        .expect("the ranges are finite and non-empty");
+    let formatter = |v: &f64| tick(*v);
+    chart
+        .configure_mesh()
+        .x_desc(plot.x_label.as_str())
+        .y_desc(plot.y_label.as_str())
+        .axis_desc_style(font(16.0))
+        .label_style(font(14.0))
+        .x_label_formatter(&formatter)
+        .y_label_formatter(&formatter)
+        .x_labels(if plot.size.0 < 600 { 7 } else { 11 })
+        .y_labels(if plot.size.1 < 500 && !plot.equal_aspect { 7 } else { 9 })
+        .bold_line_style(GRID.stroke_width(s(1.0) as u32))
+        .light_line_style(GRID_LIGHT.stroke_width(s(1.0) as u32))
+        .max_light_lines(1)
+        .axis_style(INK.stroke_width(s(1.0) as u32))
+        .set_all_tick_mark_size(s(5.0))
+        .draw()
+        .expect("drawing into a string cannot fail");
+    // backend_coord rounds to whole pixels; map exactly from the corners instead.
+    let (x0, y0) = chart.backend_coord(&(x_range.0, y_range.0));
+    let (x1, y1) = chart.backend_coord(&(x_range.1, y_range.1));
+    let to_pixels = |p: &(f64, f64)| {
+        let fx = (p.0 - x_range.0) / (x_range.1 - x_range.0);
+        let fy = (p.1 - y_range.0) / (y_range.1 - y_range.0);
+        ((x0 - base_x) as f64 + fx * (x1 - x0) as f64, (y0 - base_y) as f64 + fy * (y1 - y0) as f64)
+    };
+    for guide in &plot.guides {
+        let (a, b, label, anchor) = match guide {
+            Guide::Vertical(x, label) => {
+                ((*x, y_range.0), (*x, y_range.1), label, Pos::new(HPos::Left, VPos::Top))
+            }
+            Guide::Horizontal(y, label) => {
+                ((x_range.0, *y), (x_range.1, *y), label, Pos::new(HPos::Right, VPos::Bottom))
+            }
+        };
+        for run in clip(&[a, b], x_range, y_range) {
+            let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
+            stroke_pixels(root, &pixels, GREY, 1.5, true);
+            let at = match guide {
+                Guide::Vertical(..) => {
+                    (pixels[1].0 + 5.0 * SCALE, pixels[1].1.min(pixels[0].1) + 5.0 * SCALE)
+                }
+                Guide::Horizontal(..) => {
+                    (pixels[1].0.max(pixels[0].0) - 6.0 * SCALE, pixels[0].1 - 4.0 * SCALE)
+                }
+            };
+            root.draw(&Text::new(
+                label.clone(),
+                (at.0 as i32, at.1 as i32),
+                font(14.0).color(&GREY).pos(anchor),
+            ))
+            .expect("drawing into a string cannot fail");
+        }
+    }
+    for line in &plot.lines {
+        for run in clip(&line.points, x_range, y_range) {
+            let pixels: Vec<(f64, f64)> = run.iter().map(to_pixels).collect();
+            stroke_pixels(root, &pixels, line.color, line.width, line.dashed);
+        }
+    }
+    for dot in &plot.dots {
+        let p = to_pixels(&dot.at);
+        let centre = (p.0.round() as i32, p.1.round() as i32);
+        root.draw(&Circle::new(centre, s(4.0), dot.color.filled()))
+            .expect("drawing into a string cannot fail");
+        root.draw(&Circle::new(centre, s(4.0), WHITE.stroke_width(s(1.0) as u32)))
+            .expect("drawing into a string cannot fail");
+        let at = (centre.0 + s(8.0), centre.1);
+        root.draw(&Text::new(
+            dot.label.clone(),
+            at,
+            font(14.0).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .expect("drawing into a string cannot fail");
+    }
+    // The legend strip above the plot area, left-aligned with it.
+    let mut x = Y_LABEL_AREA;
+    let y = top * 0.5;
+    if let Some(panel) = &plot.panel {
+        root.draw(&Text::new(
+            panel.clone(),
+            (s(x), s(y)),
+            TextStyle::from((FONT, 15.0 * SCALE, FontStyle::Bold).into_font())
+                .color(&INK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .expect("drawing into a string cannot fail");
+        x += text_width(panel, 15.0) * 1.08 + 18.0;
+    }
+    for line in labelled {
+        let label = line.label.as_deref().unwrap_or_default();
+        let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
+        stroke_pixels(root, &segment, line.color, line.width.max(2.0), line.dashed);
+        root.draw(&Text::new(
+            label.to_string(),
+            (s(x + 32.0), s(y)),
+            font(15.0).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .expect("drawing into a string cannot fail");
+        x += 32.0 + text_width(label, 15.0) + 22.0;
+    }
+    if let Some(note) = &plot.note {
+        let right = plot.size.0 as f64 - RIGHT;
+        root.draw(&Text::new(
+            note.clone(),
+            (s(right), s(y)),
+            font(14.0).color(&GREY).pos(Pos::new(HPos::Right, VPos::Center)),
+        ))
+        .expect("drawing into a string cannot fail");
+    }
 }
 
 /// Escapes text for XML.

@@ -31,7 +31,9 @@ fn main() -> ExitCode {
         Some("snippets") => test_snippets(&root, args.get(1)),
         Some("screenshots") => screenshots(&root, &args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask <book | test | figures | snippets [CHAPTER] | screenshots [PAGE…]>");
+            eprintln!(
+                "usage: cargo xtask <book | test | figures | snippets [CHAPTER] | screenshots [PAGE…]>"
+            );
             return ExitCode::from(2);
         }
     };
