@@ -85,7 +85,8 @@ fn main() {
     let mut in_plane_1e12 = 0;
     for case in cases() {
         for tol in [1e-6, 1e-9, 1e-12] {
-            let options = Options::with_tolerance(tol).expect("valid tolerance");
+            // The bare method, as Hairer's and SciPy's codes run it: no projection.
+            let options = Options::with_tolerance(tol).expect("valid tolerance").projected(false);
             let ours = simulate(&far(), &case.start, &[0.0, 64.0], &options).expect("integrates");
             let elapsed = time(|| {
                 simulate(&far(), &case.start, &[0.0, 64.0], &options).expect("integrates");

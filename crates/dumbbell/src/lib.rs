@@ -18,6 +18,7 @@
 //! | [`integrate`], [`simulate`], [`periods`] | F.7, F.10 numerical solutions |
 //! | [`elliptic`] | the exact in-plane period 4K/(√3 ω) |
 //! | [`scenarios`] | the appendix's numerical cases |
+//! | [`libration`], [`floquet`], [`poincare`], [`inertial`] | beyond the appendix: large and small librations, stability, chaos, first principles |
 //!
 //! SI units throughout: kg, m, s, rad, N. Vectors are nalgebra `Vector3<f64>` in the axes
 //! of Frame S: x̂ the orbit normal, ŷ along the orbit, ẑ radially outward.
@@ -33,12 +34,16 @@
 pub mod cartesian;
 pub mod elliptic;
 pub mod error;
+pub mod floquet;
 pub mod geometry;
 pub mod gravity;
+pub mod inertial;
 pub mod integrate;
+pub mod libration;
 pub mod model;
 pub mod momentum;
 pub mod periods;
+pub mod poincare;
 pub mod scenarios;
 pub mod simulate;
 pub mod spherical;

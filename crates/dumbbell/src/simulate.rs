@@ -13,6 +13,13 @@ use crate::spherical::angular_acceleration_far;
 use nalgebra::Vector3;
 
 /// How to integrate.
+///
+/// By default the state is projected back onto the sphere |u| = r1 and its velocity onto
+/// the tangent plane after every step (one extra evaluation per step). Without it, the
+/// constraint error e = |u|² − r1² obeys ë ≈ −2λ(t) e: an oscillation that stays at the
+/// level of the local error when λ is nearly constant, but that a strongly varying tension
+/// can drive parametrically, like a swing pumped at the right rhythm. (At J = −100 J/kg,
+/// an unprojected run of the far model loses the sphere after about 400 s.)
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
     /// Error tolerances.
@@ -24,13 +31,9 @@ pub struct Options {
 }
 
 impl Options {
-    /// rtol = atol = `tol`, no projection, the default step budget.
+    /// rtol = atol = `tol`, with projection, the default step budget.
     pub fn with_tolerance(tol: f64) -> Result<Self> {
-        Ok(Self {
-            tolerance: Tolerance::uniform(tol)?,
-            project: false,
-            max_steps: DEFAULT_MAX_STEPS,
-        })
+        Ok(Self { tolerance: Tolerance::uniform(tol)?, project: true, max_steps: DEFAULT_MAX_STEPS })
     }
 
     /// The integrator's part of the options.
@@ -46,7 +49,7 @@ impl Options {
 }
 
 impl Default for Options {
-    /// rtol = atol = 1e-10, no projection.
+    /// rtol = atol = 1e-10, with projection.
     fn default() -> Self {
         Self::with_tolerance(1e-10).expect("1e-10 is a valid tolerance")
     }

@@ -33,8 +33,9 @@ fn it_takes_the_same_steps_as_scipys_dop853() {
         [(cartesian_in_plane(), [2510, 4538, 8846]), (in_plane_from(0.2), [2654, 5114, 10454])];
     for (start, expected) in cases {
         for (tol, nfev) in [1e-6, 1e-9, 1e-12].into_iter().zip(expected) {
-            let tr = simulate(&far(), &start, &[0.0, 64.0], &Options::with_tolerance(tol).unwrap())
-                .unwrap();
+            // Projection after each step (the default) costs one more evaluation per step.
+            let options = Options::with_tolerance(tol).unwrap().projected(false);
+            let tr = simulate(&far(), &start, &[0.0, 64.0], &options).unwrap();
             assert_eq!(tr.stats.evaluations, nfev, "tol {tol}");
         }
     }

@@ -1,0 +1,159 @@
+//! Beyond the appendix: validation from first principles. Both masses in the inertial frame
+//! S′ under inverse-square gravity, joined by a rigid stick, with no rotating frame, no
+//! fictitious force and no far approximation; the result is then viewed from Frame S and
+//! compared with the rotating-frame models. This is the one check that trusts none of the
+//! appendix's derivations.
+//!
+//! The state is the centre of mass R and the relative vector d = X1 − X2 (m1's position
+//! minus m2's), which keeps the small relative motion free of the rounding of the large
+//! orbit: X1 = R + μ2 d and X2 = R − μ1 d with μ1 = m1/M, μ2 = m2/M. Newton's law for each
+//! mass gives
+//!
+//! R̈ = [m1 g(X1) + m2 g(X2)]/M,  d̈ = g(X1) − g(X2) − (T/m_red) d/s,
+//!
+//! with s = |d| the stick length and m_red = m1 m2/M; the constraint |d| = s fixes the
+//! tension T = m_red [|ḋ|² + d·(g(X1) − g(X2))]/s.
+
+use crate::error::{Result, finite};
+use crate::geometry::CartesianState;
+use crate::gravity::acceleration;
+use crate::integrate::solve;
+use crate::model::{Dumbbell, Orbit};
+use crate::simulate::Options;
+use nalgebra::{Matrix3, Vector3};
+
+/// The rotation from Frame S to S′ at time t for the nominal circular orbit: S turns at ω
+/// about x̂ = x̂′.
+fn frame_rotation(orbit: &Orbit, t: f64) -> Matrix3<f64> {
+    let (s, c) = (orbit.rate() * t).sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+/// The orbital frame of the actual centre of mass at R with velocity Ṙ: ẑ along R (the local
+/// vertical), x̂ along R × Ṙ (the orbit normal), ŷ = ẑ × x̂; its columns are those axes in S′.
+/// Also its rate of turning about x̂, |R × Ṙ|/|R|², s⁻¹.
+fn orbital_frame(r: &Vector3<f64>, r_dot: &Vector3<f64>) -> (Matrix3<f64>, f64) {
+    let normal = r.cross(r_dot);
+    let z = r.normalize();
+    let x = normal.normalize();
+    let y = z.cross(&x);
+    (Matrix3::from_columns(&[x, y, z]), normal.norm() / r.norm_squared())
+}
+
+/// A sample of the inertial simulation, seen from the rotating frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InertialSample {
+    /// Time, s.
+    pub t: f64,
+    /// m1's position and velocity relative to the centre of mass, in the orbital frame of the
+    /// actual centre of mass (local vertical ẑ, orbit normal x̂). The models' Frame S follows
+    /// the nominal circular orbit instead; the two differ as the centre of mass drifts.
+    pub state: CartesianState,
+    /// The stick tension, N.
+    pub tension: f64,
+    /// How far the centre of mass has strayed from the circular orbit the models assume, m.
+    pub centre_of_mass_offset: f64,
+    /// The inertial state behind it: R, Ṙ, d, ḋ in the axes of S′ (m, m/s).
+    pub inertial: [Vector3<f64>; 4],
+}
+
+impl InertialSample {
+    /// The total energy in the inertial frame, J: the kinetic energies of the two masses and
+    /// their potential energies −G M m/|X| in the central body's field.
+    pub fn energy(&self, dumbbell: &Dumbbell, orbit: &Orbit) -> f64 {
+        let [r, rd, d, dd] = self.inertial;
+        let (mu1, mu2) = (dumbbell.m1() / dumbbell.total_mass(), dumbbell.mu2());
+        let (x1, x2, v1, v2) = (r + mu2 * d, r - mu1 * d, rd + mu2 * dd, rd - mu1 * dd);
+        0.5 * dumbbell.m1() * v1.norm_squared() + 0.5 * dumbbell.m2() * v2.norm_squared()
+            - orbit.gm() * (dumbbell.m1() / x1.norm() + dumbbell.m2() / x2.norm())
+    }
+
+    /// The total angular momentum about the central body's centre, in S′, kg m²/s.
+    pub fn angular_momentum(&self, dumbbell: &Dumbbell) -> Vector3<f64> {
+        let [r, rd, d, dd] = self.inertial;
+        let total = dumbbell.total_mass();
+        total * r.cross(&rd) + dumbbell.m1() * dumbbell.m2() / total * d.cross(&dd)
+    }
+}
+
+/// The inertial-frame system, y = (R, Ṙ, d, ḋ).
+fn system<'a>(dumbbell: &'a Dumbbell, orbit: &'a Orbit) -> impl FnMut(f64, &[f64; 12]) -> Result<[f64; 12]> + 'a {
+    move |_t, y| {
+        let (r, rd) = (Vector3::new(y[0], y[1], y[2]), Vector3::new(y[3], y[4], y[5]));
+        let (d, dd) = (Vector3::new(y[6], y[7], y[8]), Vector3::new(y[9], y[10], y[11]));
+        let (g1, g2) = gravity_at_masses(dumbbell, orbit, &r, &d);
+        let total = dumbbell.total_mass();
+        let r_dd = (dumbbell.m1() * g1 + dumbbell.m2() * g2) / total;
+        let tension = inertial_tension(dumbbell, &d, &dd, &g1, &g2);
+        let d_dd = g1 - g2 - tension / reduced_mass(dumbbell) * d / d.norm();
+        Ok([rd.x, rd.y, rd.z, r_dd.x, r_dd.y, r_dd.z, dd.x, dd.y, dd.z, d_dd.x, d_dd.y, d_dd.z])
+    }
+}
+
+fn reduced_mass(dumbbell: &Dumbbell) -> f64 {
+    dumbbell.m1() * dumbbell.m2() / dumbbell.total_mass()
+}
+
+/// Gravity at each mass, X1 = R + μ2 d and X2 = R − μ1 d.
+fn gravity_at_masses(dumbbell: &Dumbbell, orbit: &Orbit, r: &Vector3<f64>, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let total = dumbbell.total_mass();
+    let x1 = r + d * (dumbbell.m2() / total);
+    let x2 = r - d * (dumbbell.m1() / total);
+    (acceleration(orbit.gm(), &x1), acceleration(orbit.gm(), &x2))
+}
+
+// ANCHOR: inertial_tension
+/// The stick tension that keeps |d| constant, N: T = m_red [|ḋ|² + d·(g1 − g2)]/|d|.
+pub fn inertial_tension(dumbbell: &Dumbbell, d: &Vector3<f64>, d_dot: &Vector3<f64>, g1: &Vector3<f64>, g2: &Vector3<f64>) -> f64 {
+    reduced_mass(dumbbell) * (d_dot.norm_squared() + d.dot(&(g1 - g2))) / d.norm()
+}
+// ANCHOR_END: inertial_tension
+
+/// Integrates the two masses in the inertial frame from the rotating-frame start `start`
+/// (m1 relative to the centre of mass, in Frame S at t = 0), with the centre of mass on the
+/// circular orbit at t = 0 (at b ẑ, moving with ω × b), and samples the result at `times`
+/// as seen from Frame S.
+pub fn simulate_inertial(dumbbell: &Dumbbell, orbit: &Orbit, start: &CartesianState, times: &[f64], options: &Options) -> Result<Vec<InertialSample>> {
+    let w = orbit.rate_vector();
+    let (u, v) = (start.position(), start.velocity());
+    let r0 = orbit.radius_vector();
+    let rd0 = w.cross(&r0);
+    // d = u/μ2, and inertial velocities add the frame's rotation: ḋ = (v + ω × u)/μ2.
+    let d0 = u / dumbbell.mu2();
+    let dd0 = (v + w.cross(&u)) / dumbbell.mu2();
+    let y0 = [r0.x, r0.y, r0.z, rd0.x, rd0.y, rd0.z, d0.x, d0.y, d0.z, dd0.x, dd0.y, dd0.z];
+    let t_end = finite("t_end (s)", times.last().copied().unwrap_or(0.0))?;
+    // As in the rotating frame, keep |d| = s and ḋ ⊥ d after each step if asked.
+    let s = dumbbell.stick_length();
+    let project = |y: &[f64; 12]| {
+        options.project.then(|| {
+            let d = Vector3::new(y[6], y[7], y[8]);
+            let d = d * (s / d.norm());
+            let dd = Vector3::new(y[9], y[10], y[11]);
+            let dd = dd - d * (d.dot(&dd) / (s * s));
+            [y[0], y[1], y[2], y[3], y[4], y[5], d.x, d.y, d.z, dd.x, dd.y, dd.z]
+        })
+    };
+    let solution = solve(system(dumbbell, orbit), (0.0, y0), t_end, options.control(), times, &[], project)?;
+    times
+        .iter()
+        .zip(&solution.outputs)
+        .map(|(&t, y)| {
+            let (r, rd) = (Vector3::new(y[0], y[1], y[2]), Vector3::new(y[3], y[4], y[5]));
+            let (d, dd) = (Vector3::new(y[6], y[7], y[8]), Vector3::new(y[9], y[10], y[11]));
+            let (axes, rate) = orbital_frame(&r, &rd);
+            let rotation = axes.transpose();
+            let u = rotation * (d * dumbbell.mu2());
+            let v = rotation * (dd * dumbbell.mu2()) - Vector3::new(rate, 0.0, 0.0).cross(&u);
+            let (g1, g2) = gravity_at_masses(dumbbell, orbit, &r, &d);
+            let circular = frame_rotation(orbit, t) * orbit.radius_vector();
+            Ok(InertialSample {
+                t,
+                state: CartesianState::from_parts(u, v),
+                tension: inertial_tension(dumbbell, &d, &dd, &g1, &g2),
+                centre_of_mass_offset: (r - circular).norm(),
+                inertial: [r, rd, d, dd],
+            })
+        })
+        .collect()
+}

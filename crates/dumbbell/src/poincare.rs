@@ -1,0 +1,94 @@
+//! Beyond the appendix: do the orbits close? Poincaré sections of the far model and a
+//! finite-time Lyapunov exponent that tells quasi-periodic motion from chaos.
+//!
+//! The far model has two degrees of freedom and one integral, the Jacobi integral J. On a
+//! level of J the motion lives in a 3-D space; its crossings of the plane y = 0 (with
+//! ẏ > 0) are points (x, ẋ) of a 2-D map. A quasi-periodic orbit lies on a torus and its
+//! points fill a closed curve; a chaotic orbit scatters its points over an area. For J < 0
+//! the stick can never reach the horizontal (J ≥ ½ω²x² ≥ 0 there), so z > 0 and (x, ẋ)
+//! fix the state on the section.
+
+use crate::cartesian::{FarModel, Model, jacobi_integral};
+use crate::error::{Error, Result, finite};
+use crate::geometry::CartesianState;
+use crate::integrate::Direction;
+use crate::simulate::{Options, crossings, simulate};
+use nalgebra::Vector3;
+
+// ANCHOR: section_start
+/// The state on the section y = 0, ẏ > 0 with given x (m), ẋ (m/s) and Jacobi integral J
+/// (J/kg): z = +√(r1² − x²), ż = −x ẋ/z (tangent), and ẏ from J = ½|v|² + ½ω²(x² − 3z²).
+/// An error where that J cannot be reached with this (x, ẋ), or for J ≥ 0.
+pub fn section_start(model: &FarModel, jacobi: f64, x: f64, x_dot: f64) -> Result<CartesianState> {
+    let jacobi = finite("J (Jacobi integral, J/kg)", jacobi)?;
+    if jacobi >= 0.0 {
+        return Err(Error::OutOfRange { quantity: "J (Jacobi integral, J/kg)", value: jacobi, valid: "J < 0, so that the stick stays above the horizontal" });
+    }
+    let (r1, w) = (model.dumbbell().r1(), model.orbit().rate());
+    let z2 = r1 * r1 - x * x;
+    if z2 <= 0.0 {
+        return Err(Error::OutOfRange { quantity: "x on the section (m)", value: x, valid: "|x| < r1" });
+    }
+    let z = z2.sqrt();
+    let z_dot = -x * x_dot / z;
+    let y_dot2 = 2.0 * jacobi - w * w * (x * x - 3.0 * z2) - x_dot * x_dot - z_dot * z_dot;
+    if y_dot2 < 0.0 {
+        return Err(Error::OutOfRange {
+            quantity: "ẋ on the section (m/s)",
+            value: x_dot,
+            valid: "a point inside the region this Jacobi integral can reach (ẏ² ≥ 0)",
+        });
+    }
+    let state = CartesianState::new(Vector3::new(x, 0.0, z), Vector3::new(x_dot, y_dot2.sqrt(), z_dot), r1)?;
+    debug_assert!((jacobi_integral(model.orbit(), &state.position(), &state.velocity()) - jacobi).abs() < 1e-9 * jacobi.abs());
+    Ok(state)
+}
+// ANCHOR_END: section_start
+
+// ANCHOR: poincare_section
+/// The first `count` points (x, ẋ) where the orbit from `start` crosses y = 0 with ẏ > 0.
+pub fn poincare_section<M: Model + ?Sized>(model: &M, start: &CartesianState, count: usize, options: &Options) -> Result<Vec<(f64, f64)>> {
+    // The crossings come about once per in-plane period; leave generous room.
+    let t_max = 10.0 * count as f64 * model.orbit().period();
+    let hits = crossings(model, start, t_max, |s| s.position.y, Direction::Rising, Some(count), options)?;
+    Ok(hits.iter().map(|s| (s.position.x, s.velocity.x)).collect())
+}
+// ANCHOR_END: poincare_section
+
+/// The phase-space distance between two states, with velocities divided by ω (m).
+fn distance(a: &CartesianState, b: &CartesianState, w: f64) -> f64 {
+    ((a.position() - b.position()).norm_squared() + ((a.velocity() - b.velocity()) / w).norm_squared()).sqrt()
+}
+
+// ANCHOR: lyapunov_exponent
+/// The largest finite-time Lyapunov exponent of the orbit from `start` over `t_end` (s), in
+/// s⁻¹, by Benettin's method: follow a neighbour 1e-8 r1 away, and every orbital period
+/// measure how far it has drifted, add the logarithm of the stretch, and pull it back to
+/// the same distance along the same direction. Near 0 on a torus (it falls like ln t / t);
+/// positive and steady in a chaotic region.
+pub fn lyapunov_exponent<M: Model + ?Sized>(model: &M, start: &CartesianState, t_end: f64, options: &Options) -> Result<f64> {
+    let (r1, w) = (model.dumbbell().r1(), model.orbit().rate());
+    let interval = model.orbit().period();
+    let steps = (t_end / interval).round().max(1.0) as usize;
+    let delta = 1e-8 * r1;
+    let nudge = |s: &CartesianState, du: Vector3<f64>, dv: Vector3<f64>| -> Result<CartesianState> {
+        // Keep the neighbour on the sphere and its velocity tangent.
+        let u = (s.position() + du).normalize() * r1;
+        let v = s.velocity() + dv;
+        CartesianState::new(u, v - u * (u.dot(&v) / (r1 * r1)), r1)
+    };
+    let mut reference = *start;
+    let mut neighbour = nudge(start, Vector3::zeros(), Vector3::new(delta * w, 0.0, 0.0))?;
+    let mut sum = 0.0;
+    for _ in 0..steps {
+        let a = simulate(model, &reference, &[0.0, interval], options)?.samples[1].state();
+        let b = simulate(model, &neighbour, &[0.0, interval], options)?.samples[1].state();
+        let d = distance(&a, &b, w);
+        sum += (d / delta).ln();
+        let scale = delta / d;
+        neighbour = nudge(&a, (b.position() - a.position()) * scale, (b.velocity() - a.velocity()) * scale)?;
+        reference = a;
+    }
+    Ok(sum / (steps as f64 * interval))
+}
+// ANCHOR_END: lyapunov_exponent
