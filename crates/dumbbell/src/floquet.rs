@@ -55,7 +55,8 @@ impl Monodromy {
 fn df_x_dx<M: Model + ?Sized>(model: &M, u: &Vector3<f64>, v: &Vector3<f64>) -> f64 {
     let h = 1e-6 * model.dumbbell().r1();
     let dx = Vector3::new(h, 0.0, 0.0);
-    (model.applied_acceleration(&(u + dx), v).x - model.applied_acceleration(&(u - dx), v).x) / (2.0 * h)
+    (model.applied_acceleration(&(u + dx), v).x - model.applied_acceleration(&(u - dx), v).x)
+        / (2.0 * h)
 }
 
 // ANCHOR: monodromy
@@ -63,10 +64,18 @@ fn df_x_dx<M: Model + ?Sized>(model: &M, u: &Vector3<f64>, v: &Vector3<f64>) -> 
 /// `model` released from rest at amplitude θ0 (rad): the in-plane motion and two solutions
 /// of δẍ = −(λ − ∂f_x/∂x) δx, from (1, 0) and (0, 1), integrated together over one period
 /// (itself measured on the model).
-pub fn monodromy<M: Model + ?Sized>(model: &M, theta0: f64, options: &Options) -> Result<Monodromy> {
+pub fn monodromy<M: Model + ?Sized>(
+    model: &M,
+    theta0: f64,
+    options: &Options,
+) -> Result<Monodromy> {
     let period = in_plane_period_measured(model, theta0, options)?;
     let r1 = model.dumbbell().r1();
-    let start = CartesianState::new(Vector3::new(0.0, r1 * theta0.sin(), r1 * theta0.cos()), Vector3::zeros(), r1)?;
+    let start = CartesianState::new(
+        Vector3::new(0.0, r1 * theta0.sin(), r1 * theta0.cos()),
+        Vector3::zeros(),
+        r1,
+    )?;
     let (u0, v0) = (start.position(), start.velocity());
     let y0 = [u0.x, u0.y, u0.z, v0.x, v0.y, v0.z, 1.0, 0.0, 0.0, 1.0];
     let system = |_t: f64, y: &[f64; 10]| {
@@ -95,7 +104,14 @@ pub struct Band {
 }
 
 /// Bisects for an edge |tr M| = 2 between amplitudes `a` (stable when `a_stable`) and `b`.
-fn edge<M: Model + ?Sized>(model: &M, mut a: f64, mut b: f64, a_stable: bool, tolerance: f64, options: &Options) -> Result<f64> {
+fn edge<M: Model + ?Sized>(
+    model: &M,
+    mut a: f64,
+    mut b: f64,
+    a_stable: bool,
+    tolerance: f64,
+    options: &Options,
+) -> Result<f64> {
     while (b - a).abs() > tolerance {
         let mid = 0.5 * (a + b);
         if monodromy(model, mid, options)?.is_unstable() == a_stable {
@@ -111,27 +127,36 @@ fn edge<M: Model + ?Sized>(model: &M, mut a: f64, mut b: f64, a_stable: bool, to
 /// Every band of unstable amplitudes on a scan of `points` amplitudes evenly spaced over
 /// [`from`, `to`] (rad), each edge refined by bisection to `tolerance` (rad). A band
 /// narrower than the scan's spacing can be missed; the scan reports what it resolves.
-pub fn instability_bands<M: Model + ?Sized>(model: &M, from: f64, to: f64, points: usize, tolerance: f64, options: &Options) -> Result<Vec<Band>> {
-    let amplitudes: Vec<f64> = (0..points).map(|i| from + (to - from) * i as f64 / (points - 1) as f64).collect();
-    let maps: Vec<Monodromy> = amplitudes.iter().map(|&a| monodromy(model, a, options)).collect::<Result<_>>()?;
+pub fn instability_bands<M: Model + ?Sized>(
+    model: &M,
+    from: f64,
+    to: f64,
+    points: usize,
+    tolerance: f64,
+    options: &Options,
+) -> Result<Vec<Band>> {
+    let amplitudes: Vec<f64> =
+        (0..points).map(|i| from + (to - from) * i as f64 / (points - 1) as f64).collect();
+    let maps: Vec<Monodromy> =
+        amplitudes.iter().map(|&a| monodromy(model, a, options)).collect::<Result<_>>()?;
     let mut bands = vec![];
     let mut open: Option<(f64, f64, f64)> = None;
     for pair in maps.windows(2) {
         let (m0, m1) = (pair[0], pair[1]);
-        if !m0.is_unstable() && m1.is_unstable() {
-            let lower = edge(model, m0.amplitude, m1.amplitude, true, tolerance, options)?;
-            open = Some((lower, m1.growth_per_period(), m1.amplitude));
-        } else if m0.is_unstable() && m1.is_unstable() {
-            if let Some((lower, peak, _)) = open
-                && m1.growth_per_period() > peak
-            {
+        match (m0.is_unstable(), m1.is_unstable(), open) {
+            (false, true, _) => {
+                let lower = edge(model, m0.amplitude, m1.amplitude, true, tolerance, options)?;
                 open = Some((lower, m1.growth_per_period(), m1.amplitude));
             }
-        } else if m0.is_unstable() && !m1.is_unstable() {
-            if let Some((lower, peak, at)) = open.take() {
+            (true, true, Some((lower, peak, _))) if m1.growth_per_period() > peak => {
+                open = Some((lower, m1.growth_per_period(), m1.amplitude));
+            }
+            (true, false, Some((lower, peak, at))) => {
                 let upper = edge(model, m0.amplitude, m1.amplitude, false, tolerance, options)?;
                 bands.push(Band { from: lower, to: upper, peak_growth: peak, peak_at: at });
+                open = None;
             }
+            _ => {}
         }
     }
     Ok(bands)

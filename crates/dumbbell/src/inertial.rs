@@ -77,7 +77,10 @@ impl InertialSample {
 }
 
 /// The inertial-frame system, y = (R, Ṙ, d, ḋ).
-fn system<'a>(dumbbell: &'a Dumbbell, orbit: &'a Orbit) -> impl FnMut(f64, &[f64; 12]) -> Result<[f64; 12]> + 'a {
+fn system<'a>(
+    dumbbell: &'a Dumbbell,
+    orbit: &'a Orbit,
+) -> impl FnMut(f64, &[f64; 12]) -> Result<[f64; 12]> + 'a {
     move |_t, y| {
         let (r, rd) = (Vector3::new(y[0], y[1], y[2]), Vector3::new(y[3], y[4], y[5]));
         let (d, dd) = (Vector3::new(y[6], y[7], y[8]), Vector3::new(y[9], y[10], y[11]));
@@ -95,7 +98,12 @@ fn reduced_mass(dumbbell: &Dumbbell) -> f64 {
 }
 
 /// Gravity at each mass, X1 = R + μ2 d and X2 = R − μ1 d.
-fn gravity_at_masses(dumbbell: &Dumbbell, orbit: &Orbit, r: &Vector3<f64>, d: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+fn gravity_at_masses(
+    dumbbell: &Dumbbell,
+    orbit: &Orbit,
+    r: &Vector3<f64>,
+    d: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let total = dumbbell.total_mass();
     let x1 = r + d * (dumbbell.m2() / total);
     let x2 = r - d * (dumbbell.m1() / total);
@@ -104,7 +112,13 @@ fn gravity_at_masses(dumbbell: &Dumbbell, orbit: &Orbit, r: &Vector3<f64>, d: &V
 
 // ANCHOR: inertial_tension
 /// The stick tension that keeps |d| constant, N: T = m_red [|ḋ|² + d·(g1 − g2)]/|d|.
-pub fn inertial_tension(dumbbell: &Dumbbell, d: &Vector3<f64>, d_dot: &Vector3<f64>, g1: &Vector3<f64>, g2: &Vector3<f64>) -> f64 {
+pub fn inertial_tension(
+    dumbbell: &Dumbbell,
+    d: &Vector3<f64>,
+    d_dot: &Vector3<f64>,
+    g1: &Vector3<f64>,
+    g2: &Vector3<f64>,
+) -> f64 {
     reduced_mass(dumbbell) * (d_dot.norm_squared() + d.dot(&(g1 - g2))) / d.norm()
 }
 // ANCHOR_END: inertial_tension
@@ -113,7 +127,13 @@ pub fn inertial_tension(dumbbell: &Dumbbell, d: &Vector3<f64>, d_dot: &Vector3<f
 /// (m1 relative to the centre of mass, in Frame S at t = 0), with the centre of mass on the
 /// circular orbit at t = 0 (at b ẑ, moving with ω × b), and samples the result at `times`
 /// as seen from Frame S.
-pub fn simulate_inertial(dumbbell: &Dumbbell, orbit: &Orbit, start: &CartesianState, times: &[f64], options: &Options) -> Result<Vec<InertialSample>> {
+pub fn simulate_inertial(
+    dumbbell: &Dumbbell,
+    orbit: &Orbit,
+    start: &CartesianState,
+    times: &[f64],
+    options: &Options,
+) -> Result<Vec<InertialSample>> {
     let w = orbit.rate_vector();
     let (u, v) = (start.position(), start.velocity());
     let r0 = orbit.radius_vector();
@@ -134,7 +154,8 @@ pub fn simulate_inertial(dumbbell: &Dumbbell, orbit: &Orbit, start: &CartesianSt
             [y[0], y[1], y[2], y[3], y[4], y[5], d.x, d.y, d.z, dd.x, dd.y, dd.z]
         })
     };
-    let solution = solve(system(dumbbell, orbit), (0.0, y0), t_end, options.control(), times, &[], project)?;
+    let solution =
+        solve(system(dumbbell, orbit), (0.0, y0), t_end, options.control(), times, &[], project)?;
     times
         .iter()
         .zip(&solution.outputs)

@@ -16,7 +16,11 @@ fn in_plane_amplitude(theta0: f64) -> Result<f64> {
     if theta0 > 0.0 && theta0 < FRAC_PI_2 {
         Ok(theta0)
     } else {
-        Err(Error::OutOfRange { quantity: "θ0 (in-plane amplitude, rad)", value: theta0, valid: "0 < θ0 < π/2" })
+        Err(Error::OutOfRange {
+            quantity: "θ0 (in-plane amplitude, rad)",
+            value: theta0,
+            valid: "0 < θ0 < π/2",
+        })
     }
 }
 

@@ -22,12 +22,20 @@ use nalgebra::Vector3;
 pub fn section_start(model: &FarModel, jacobi: f64, x: f64, x_dot: f64) -> Result<CartesianState> {
     let jacobi = finite("J (Jacobi integral, J/kg)", jacobi)?;
     if jacobi >= 0.0 {
-        return Err(Error::OutOfRange { quantity: "J (Jacobi integral, J/kg)", value: jacobi, valid: "J < 0, so that the stick stays above the horizontal" });
+        return Err(Error::OutOfRange {
+            quantity: "J (Jacobi integral, J/kg)",
+            value: jacobi,
+            valid: "J < 0, so that the stick stays above the horizontal",
+        });
     }
     let (r1, w) = (model.dumbbell().r1(), model.orbit().rate());
     let z2 = r1 * r1 - x * x;
     if z2 <= 0.0 {
-        return Err(Error::OutOfRange { quantity: "x on the section (m)", value: x, valid: "|x| < r1" });
+        return Err(Error::OutOfRange {
+            quantity: "x on the section (m)",
+            value: x,
+            valid: "|x| < r1",
+        });
     }
     let z = z2.sqrt();
     let z_dot = -x * x_dot / z;
@@ -39,25 +47,40 @@ pub fn section_start(model: &FarModel, jacobi: f64, x: f64, x_dot: f64) -> Resul
             valid: "a point inside the region this Jacobi integral can reach (ẏ² ≥ 0)",
         });
     }
-    let state = CartesianState::new(Vector3::new(x, 0.0, z), Vector3::new(x_dot, y_dot2.sqrt(), z_dot), r1)?;
-    debug_assert!((jacobi_integral(model.orbit(), &state.position(), &state.velocity()) - jacobi).abs() < 1e-9 * jacobi.abs());
+    let state = CartesianState::new(
+        Vector3::new(x, 0.0, z),
+        Vector3::new(x_dot, y_dot2.sqrt(), z_dot),
+        r1,
+    )?;
+    debug_assert!(
+        (jacobi_integral(model.orbit(), &state.position(), &state.velocity()) - jacobi).abs()
+            < 1e-9 * jacobi.abs()
+    );
     Ok(state)
 }
 // ANCHOR_END: section_start
 
 // ANCHOR: poincare_section
 /// The first `count` points (x, ẋ) where the orbit from `start` crosses y = 0 with ẏ > 0.
-pub fn poincare_section<M: Model + ?Sized>(model: &M, start: &CartesianState, count: usize, options: &Options) -> Result<Vec<(f64, f64)>> {
+pub fn poincare_section<M: Model + ?Sized>(
+    model: &M,
+    start: &CartesianState,
+    count: usize,
+    options: &Options,
+) -> Result<Vec<(f64, f64)>> {
     // The crossings come about once per in-plane period; leave generous room.
     let t_max = 10.0 * count as f64 * model.orbit().period();
-    let hits = crossings(model, start, t_max, |s| s.position.y, Direction::Rising, Some(count), options)?;
+    let hits =
+        crossings(model, start, t_max, |s| s.position.y, Direction::Rising, Some(count), options)?;
     Ok(hits.iter().map(|s| (s.position.x, s.velocity.x)).collect())
 }
 // ANCHOR_END: poincare_section
 
 /// The phase-space distance between two states, with velocities divided by ω (m).
 fn distance(a: &CartesianState, b: &CartesianState, w: f64) -> f64 {
-    ((a.position() - b.position()).norm_squared() + ((a.velocity() - b.velocity()) / w).norm_squared()).sqrt()
+    ((a.position() - b.position()).norm_squared()
+        + ((a.velocity() - b.velocity()) / w).norm_squared())
+    .sqrt()
 }
 
 // ANCHOR: lyapunov_exponent
@@ -66,17 +89,23 @@ fn distance(a: &CartesianState, b: &CartesianState, w: f64) -> f64 {
 /// measure how far it has drifted, add the logarithm of the stretch, and pull it back to
 /// the same distance along the same direction. Near 0 on a torus (it falls like ln t / t);
 /// positive and steady in a chaotic region.
-pub fn lyapunov_exponent<M: Model + ?Sized>(model: &M, start: &CartesianState, t_end: f64, options: &Options) -> Result<f64> {
+pub fn lyapunov_exponent<M: Model + ?Sized>(
+    model: &M,
+    start: &CartesianState,
+    t_end: f64,
+    options: &Options,
+) -> Result<f64> {
     let (r1, w) = (model.dumbbell().r1(), model.orbit().rate());
     let interval = model.orbit().period();
     let steps = (t_end / interval).round().max(1.0) as usize;
     let delta = 1e-8 * r1;
-    let nudge = |s: &CartesianState, du: Vector3<f64>, dv: Vector3<f64>| -> Result<CartesianState> {
-        // Keep the neighbour on the sphere and its velocity tangent.
-        let u = (s.position() + du).normalize() * r1;
-        let v = s.velocity() + dv;
-        CartesianState::new(u, v - u * (u.dot(&v) / (r1 * r1)), r1)
-    };
+    let nudge =
+        |s: &CartesianState, du: Vector3<f64>, dv: Vector3<f64>| -> Result<CartesianState> {
+            // Keep the neighbour on the sphere and its velocity tangent.
+            let u = (s.position() + du).normalize() * r1;
+            let v = s.velocity() + dv;
+            CartesianState::new(u, v - u * (u.dot(&v) / (r1 * r1)), r1)
+        };
     let mut reference = *start;
     let mut neighbour = nudge(start, Vector3::zeros(), Vector3::new(delta * w, 0.0, 0.0))?;
     let mut sum = 0.0;
@@ -86,7 +115,11 @@ pub fn lyapunov_exponent<M: Model + ?Sized>(model: &M, start: &CartesianState, t
         let d = distance(&a, &b, w);
         sum += (d / delta).ln();
         let scale = delta / d;
-        neighbour = nudge(&a, (b.position() - a.position()) * scale, (b.velocity() - a.velocity()) * scale)?;
+        neighbour = nudge(
+            &a,
+            (b.position() - a.position()) * scale,
+            (b.velocity() - a.velocity()) * scale,
+        )?;
         reference = a;
     }
     Ok(sum / (steps as f64 * interval))

@@ -33,7 +33,11 @@ pub struct Options {
 impl Options {
     /// rtol = atol = `tol`, with projection, the default step budget.
     pub fn with_tolerance(tol: f64) -> Result<Self> {
-        Ok(Self { tolerance: Tolerance::uniform(tol)?, project: true, max_steps: DEFAULT_MAX_STEPS })
+        Ok(Self {
+            tolerance: Tolerance::uniform(tol)?,
+            project: true,
+            max_steps: DEFAULT_MAX_STEPS,
+        })
     }
 
     /// The integrator's part of the options.
