@@ -376,7 +376,9 @@ fn kick_globe(samples: &[Sample]) -> Figure {
         sketch.path(run, BLUE, 1.8, false);
     }
     // Axes: faint inside the sphere, solid arrows from its surface outward.
-    for (direction, name) in [([1.0, 0.0, 0.0], "x"), ([0.0, 1.0, 0.0], "y"), ([0.0, 0.0, 1.0], "z")] {
+    for (direction, name) in
+        [([1.0, 0.0, 0.0], "x"), ([0.0, 1.0, 0.0], "y"), ([0.0, 0.0, 1.0], "z")]
+    {
         let at = |k: f64| camera.project([k * direction[0], k * direction[1], k * direction[2]]).0;
         sketch.path(vec![at(0.0), at(r1)], light, 0.8, true);
         sketch.arrow(at(r1), at(1.45 * r1), INK, 1.2);

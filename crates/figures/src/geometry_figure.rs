@@ -18,11 +18,19 @@ fn project(p: Vector3<f64>) -> (f64, f64) {
 
 /// A 3-D arc about the origin of S from unit vector `a` toward unit vector `b` (orthogonal
 /// to `a`), of radius `radius`, through `angle` rad.
-fn arc(centre: Vector3<f64>, a: Vector3<f64>, b: Vector3<f64>, radius: f64, angle: f64) -> Vec<(f64, f64)> {
-    (0..=40).map(|i| {
-        let t = angle * i as f64 / 40.0;
-        project(centre + radius * (t.cos() * a + t.sin() * b))
-    }).collect()
+fn arc(
+    centre: Vector3<f64>,
+    a: Vector3<f64>,
+    b: Vector3<f64>,
+    radius: f64,
+    angle: f64,
+) -> Vec<(f64, f64)> {
+    (0..=40)
+        .map(|i| {
+            let t = angle * i as f64 / 40.0;
+            project(centre + radius * (t.cos() * a + t.sin() * b))
+        })
+        .collect()
 }
 
 /// The geometry figure.
@@ -40,10 +48,12 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
 
     // The Earth (its upper part) and its centre, the origin of S′.
     let earth_radius = 0.5;
-    let disc: Vec<(f64, f64)> = (0..=72).map(|i| {
-        let a = i as f64 * std::f64::consts::TAU / 72.0;
-        project(earth + earth_radius * Vector3::new(0.0, a.cos(), a.sin()))
-    }).collect();
+    let disc: Vec<(f64, f64)> = (0..=72)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 72.0;
+            project(earth + earth_radius * Vector3::new(0.0, a.cos(), a.sin()))
+        })
+        .collect();
     s.items.push(Item::Area { points: disc.clone(), color: RGBColor(0xD9, 0xEF, 0xD9) });
     s.path(disc, GREEN, 1.5, false);
     let e = project(earth);
@@ -52,20 +62,37 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
     s.label((e.0 + 12.0, e.1 + 38.0), "(ω = ω x̂ points out of the page)", 13.0, Anchor::Left);
 
     // The orbit of the centre of mass, in the plane of the page.
-    let orbit: Vec<(f64, f64)> = (-48..=48).map(|k| {
-        let a = (k as f64).to_radians();
-        project(earth + b * Vector3::new(0.0, a.sin(), a.cos()))
-    }).collect();
+    let orbit: Vec<(f64, f64)> = (-48..=48)
+        .map(|k| {
+            let a = (k as f64).to_radians();
+            project(earth + b * Vector3::new(0.0, a.sin(), a.cos()))
+        })
+        .collect();
     s.path(orbit.clone(), SKY_BLUE, 2.0, false);
-    s.label((orbit[90].0 - 4.0, orbit[90].1 + 20.0), "circular orbit, radius b", 14.0, Anchor::Right);
+    s.label(
+        (orbit[90].0 - 4.0, orbit[90].1 + 20.0),
+        "circular orbit, radius b",
+        14.0,
+        Anchor::Right,
+    );
 
     // b, r′1 and r′2 from the Earth's centre.
     s.arrow(e, project(origin), INK, 1.6);
     s.symbol(project(Vector3::new(0.0, 0.14, -0.55 * b)), "b", INK, Anchor::Left);
     s.arrow(e, project(r1), VERMILLION, 1.0);
-    s.symbol(project(0.62 * r1 + 0.38 * earth + Vector3::new(0.0, 0.18, 0.0)), "r′₁", VERMILLION, Anchor::Left);
+    s.symbol(
+        project(0.62 * r1 + 0.38 * earth + Vector3::new(0.0, 0.18, 0.0)),
+        "r′₁",
+        VERMILLION,
+        Anchor::Left,
+    );
     s.arrow(e, project(r2), BLUE, 1.0);
-    s.symbol(project(0.55 * r2 + 0.45 * earth - Vector3::new(0.0, 0.16, 0.0)), "r′₂", BLUE, Anchor::Right);
+    s.symbol(
+        project(0.55 * r2 + 0.45 * earth - Vector3::new(0.0, 0.16, 0.0)),
+        "r′₂",
+        BLUE,
+        Anchor::Right,
+    );
 
     // The axes of S at the centre of mass.
     for (axis, name, tip) in [
@@ -95,7 +122,12 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
     s.label((p1.0 + 12.0, p1.1 - 4.0), "m₁", 16.0, Anchor::Left);
     s.label((p2.0 - 14.0, p2.1 + 2.0), "m₂", 16.0, Anchor::Right);
     s.items.push(Item::Disc { at: project(origin), radius: 4.0, color: INK });
-    s.label((project(origin).0 - 10.0, project(origin).1 - 12.0), "C: origin of S", 14.0, Anchor::Right);
+    s.label(
+        (project(origin).0 - 10.0, project(origin).1 - 12.0),
+        "C: origin of S",
+        14.0,
+        Anchor::Right,
+    );
 
     // θ from ẑ to r̂, and φ from x̂ to the projection of r1 on the x–y plane.
     let r_hat = r1 / r1.norm();
@@ -104,20 +136,38 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
     s.path(vec![project(r1), project(foot)], GREY, 1.0, true);
     s.path(vec![project(origin), project(foot)], GREY, 1.0, true);
     s.path(arc(origin, Vector3::z(), horizontal, 0.75, theta), PURPLE, 1.6, false);
-    s.symbol(project(0.93 * (0.5 * theta).cos() * Vector3::z() + 0.93 * (0.5 * theta).sin() * horizontal), "θ", PURPLE, Anchor::Centre);
+    s.symbol(
+        project(
+            0.93 * (0.5 * theta).cos() * Vector3::z() + 0.93 * (0.5 * theta).sin() * horizontal,
+        ),
+        "θ",
+        PURPLE,
+        Anchor::Centre,
+    );
     s.path(arc(origin, Vector3::x(), Vector3::y(), 1.0, phi), PURPLE, 1.6, false);
     let mid = 0.5 * phi;
-    s.symbol(project(1.2 * (mid.cos() * Vector3::x() + mid.sin() * Vector3::y())), "φ", PURPLE, Anchor::Centre);
+    s.symbol(
+        project(1.2 * (mid.cos() * Vector3::x() + mid.sin() * Vector3::y())),
+        "φ",
+        PURPLE,
+        Anchor::Centre,
+    );
 
     s.label((20.0, 24.0), "Frame S′: inertial, at the Earth's centre.  Frame S: at the centre of mass, turning with the orbit.", 13.0, Anchor::Left);
-    s.label((20.0, 44.0), "Not to scale: in orbit b ≫ r1.  m1 < m2 here, so r1 > r2 (m1 r1 = m2 r2).", 13.0, Anchor::Left);
+    s.label(
+        (20.0, 44.0),
+        "Not to scale: in orbit b ≫ r1.  m1 < m2 here, so r1 > r2 (m1 r1 = m2 r2).",
+        13.0,
+        Anchor::Left,
+    );
 
     let description = "The geometry of the dumbbell satellite: the Earth's centre (origin of the inertial frame S′) at the bottom, the circular orbit of radius b, and at its top the centre of mass C, origin of the rotating frame S with axes x out of the page, y along the orbit and z away from the Earth. The stick joins m1 at r1 and the heavier m2 at r2 = −(m1/m2) r1; r′1 and r′2 run from the Earth's centre to the masses; θ is measured from z to r1 and φ from x to the projection of r1 on the x–y plane.";
     Ok(Figure {
         id: "f01-01".into(),
         number: "F.1.1".into(),
         alt: description.into(),
-        caption: format!("The dumbbell satellite at $t = 0$, when the axes of S and S′ coincide. The orbit lies in the page; $\\xhat$ (and $\\boldsymbol\\omega = \\omega\\xhat$) point out of it, \
+        caption: format!(
+            "The dumbbell satellite at $t = 0$, when the axes of S and S′ coincide. The orbit lies in the page; $\\xhat$ (and $\\boldsymbol\\omega = \\omega\\xhat$) point out of it, \
                   $\\yhat$ along the orbit and $\\zhat$ away from the Earth, so $\\bvec = b\\,\\zhat$. Mass $m_1$ sits at spherical coordinates $(r_1, \\theta, \\phi)$ in S; the centre-of-mass \
                   condition puts $m_2$ at $\\rvec_2 = -(m_1/m_2)\\,\\rvec_1$. The vectors from the Earth's centre are $\\rvec_1' = \\bvec + \\rvec_1$ and $\\rvec_2' = \\bvec + \\rvec_2$. \
                   Drawn with $m_1/m_2 = {ratio}$, θ = {theta_deg:.0}°, φ = {phi_deg:.0}°, and $b$ only {times:.1} times $r_1$.",
@@ -126,10 +176,18 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
             phi_deg = phi.to_degrees(),
             times = b / d.r1()
         ),
-        svg: crate::sketch::render(&s, "Figure F.1.1: the geometry of the dumbbell satellite", description),
+        svg: crate::sketch::render(
+            &s,
+            "Figure F.1.1: the geometry of the dumbbell satellite",
+            description,
+        ),
         csv: crate::csv(
             &["point (0 Earth's centre; 1 m1; 2 m2)", "x", "y", "z"],
-            [vec![1.0, r1.x, r1.y, r1.z], vec![2.0, r2.x, r2.y, r2.z], vec![0.0, earth.x, earth.y, earth.z]],
+            [
+                vec![1.0, r1.x, r1.y, r1.z],
+                vec![2.0, r2.x, r2.y, r2.z],
+                vec![0.0, earth.x, earth.y, earth.z],
+            ],
         ),
     })
 }

@@ -3,6 +3,7 @@
 //! Markdown fragment with the image and a caption whose numbers are computed here, never
 //! typed. The chapters include the fragments, so a caption cannot disagree with its figure.
 
+mod beyond_figures;
 mod cartesian_figures;
 mod geometry_figure;
 pub mod plot;
@@ -51,14 +52,15 @@ impl Figure {
     }
 }
 
-/// The file stem of a figure number: `F.7.4a` → `f07-04a`.
+/// The file stem of a figure number: `F.7.4a` → `f07-04a`, `B.2.1` → `b02-01`.
 pub fn file_id(number: &str) -> String {
-    let rest = number.trim_start_matches("F.");
+    let (prefix, rest) = number.split_once('.').expect("numbers look like F.n.m or B.n.m");
     let (section, figure) = rest.split_once('.').expect("numbers look like F.n.m");
     let digits: String = figure.chars().take_while(char::is_ascii_digit).collect();
     let suffix = &figure[digits.len()..];
     format!(
-        "f{:02}-{:02}{suffix}",
+        "{}{:02}-{:02}{suffix}",
+        prefix.to_lowercase(),
         section.parse::<u32>().expect("a section number"),
         digits.parse::<u32>().expect("a figure number")
     )
@@ -114,6 +116,7 @@ mod tests {
         assert_eq!(file_id("F.7.4a"), "f07-04a");
         assert_eq!(file_id("F.10.11"), "f10-11");
         assert_eq!(file_id("F.1.1"), "f01-01");
+        assert_eq!(file_id("B.2.1"), "b02-01");
     }
 
     #[test]
@@ -129,6 +132,7 @@ pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
     let mut figures = vec![geometry_figure::figure()?];
     figures.extend(spherical_figures::all()?);
     figures.extend(cartesian_figures::all()?);
+    figures.extend(beyond_figures::all()?);
     Ok(figures)
 }
 

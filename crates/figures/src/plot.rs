@@ -96,6 +96,17 @@ pub struct Dot {
     pub color: RGBColor,
 }
 
+/// A cloud of small round marks (a Poincaré section), drawn as one compact SVG path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scatter {
+    /// The points, in data coordinates.
+    pub points: Vec<(f64, f64)>,
+    /// Their colour.
+    pub color: RGBColor,
+    /// Mark diameter at 1×, px.
+    pub size: f64,
+}
+
 /// A 2-D plot.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
@@ -121,6 +132,8 @@ pub struct Plot {
     pub note: Option<String>,
     /// A panel title shown at the top left, before the legend (for small multiples).
     pub panel: Option<String>,
+    /// Point clouds, drawn above the lines.
+    pub scatter: Vec<Scatter>,
 }
 
 impl Plot {
@@ -138,6 +151,7 @@ impl Plot {
             equal_aspect: false,
             note: None,
             panel: None,
+            scatter: vec![],
         }
     }
 
@@ -155,16 +169,48 @@ impl Plot {
     /// How many times longer one metre (one unit) is drawn on the y axis than on the x
     /// axis, with the plot at its `size`: 1 for equal aspect.
     pub fn y_stretch(&self) -> f64 {
-        let labelled = self.lines.iter().any(|l| l.label.is_some());
-        let top = if !labelled && self.note.is_none() && self.panel.is_none() { TOP_PLAIN } else { TOP_WITH_LEGEND };
+        let top = top_margin(self);
         let ((x0, x1), (y0, y1)) = equalised(self, top);
         let (w, h) = plot_area(self, top);
         (h / (y1 - y0)) / (w / (x1 - x0))
     }
 }
 
+/// One legend entry's width, px: the sample segment, the text and the gap after it.
+fn legend_entry_width(label: &str) -> f64 {
+    32.0 + text_width(label, 15.0) + 22.0
+}
+
+/// The legend's rows: entries flow left to right and wrap at the plot's right edge.
+fn legend_rows(plot: &Plot) -> Vec<Vec<&Line>> {
+    let right = plot.size.0 as f64 - RIGHT;
+    let mut x = Y_LABEL_AREA + plot.panel.as_ref().map_or(0.0, |p| text_width(p, 15.0) * 1.08 + 18.0);
+    let mut rows: Vec<Vec<&Line>> = vec![vec![]];
+    for line in plot.lines.iter().filter(|l| l.label.is_some()) {
+        let width = legend_entry_width(line.label.as_deref().unwrap_or_default());
+        if x + width - 22.0 > right && !rows.last().is_some_and(|r| r.is_empty()) {
+            rows.push(vec![]);
+            x = Y_LABEL_AREA;
+        }
+        rows.last_mut().expect("one row at least").push(line);
+        x += width;
+    }
+    rows
+}
+
+/// The top margin: room for the legend rows, a note or a panel title.
+fn top_margin(plot: &Plot) -> f64 {
+    let rows = legend_rows(plot);
+    if rows[0].is_empty() && plot.note.is_none() && plot.panel.is_none() {
+        TOP_PLAIN
+    } else {
+        TOP_WITH_LEGEND + LEGEND_ROW * (rows.len() - 1) as f64
+    }
+}
+
 /// Layout at 1×, px.
 const TOP_WITH_LEGEND: f64 = 34.0;
+const LEGEND_ROW: f64 = 22.0;
 const TOP_PLAIN: f64 = 14.0;
 const RIGHT: f64 = 22.0;
 const BOTTOM: f64 = 8.0;
@@ -349,14 +395,23 @@ fn text_width(text: &str, size: f64) -> f64 {
 /// `<desc>`: the text alternative of the figure.
 pub fn render(plot: &Plot, title: &str, description: &str) -> String {
     let mut svg = String::new();
+    let raw;
     {
         let size = ((plot.size.0 as f64 * SCALE) as u32, (plot.size.1 as f64 * SCALE) as u32);
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).expect("drawing into a string cannot fail");
-        draw_plot(&root, plot);
+        raw = draw_plot(&root, plot);
         root.present().expect("drawing into a string cannot fail");
     }
-    finish(svg, plot.size, title, description)
+    finish(with_raw(svg, &raw), plot.size, title, description)
+}
+
+/// Inserts raw SVG elements just before the closing tag.
+fn with_raw(svg: String, raw: &str) -> String {
+    match svg.rfind("</svg>") {
+        Some(end) if !raw.is_empty() => format!("{}{raw}{}", &svg[..end], &svg[end..]),
+        _ => svg,
+    }
 }
 
 /// Renders several plots as small multiples, `columns` to a row, in an SVG of `size` px.
@@ -369,6 +424,7 @@ pub fn render_grid(
     description: &str,
 ) -> String {
     let mut svg = String::new();
+    let mut raw = String::new();
     {
         let pixels = ((size.0 as f64 * SCALE) as u32, (size.1 as f64 * SCALE) as u32);
         let root = SVGBackend::with_string(&mut svg, pixels).into_drawing_area();
@@ -376,26 +432,22 @@ pub fn render_grid(
         let rows = plots.len().div_ceil(columns);
         let areas = root.split_evenly((rows, columns));
         for (area, plot) in areas.iter().zip(plots) {
-            draw_plot(area, plot);
+            raw.push_str(&draw_plot(area, plot));
         }
         root.present().expect("drawing into a string cannot fail");
     }
-    finish(svg, size, title, description)
+    finish(with_raw(svg, &raw), size, title, description)
 }
 
-/// Draws one plot filling `area`.
-fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) {
+/// Draws one plot filling `area`; returns raw SVG for what plotters cannot draw compactly
+/// (point clouds), in the backend's absolute pixel coordinates.
+fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) -> String {
     let (w, h) = area.dim_in_pixel();
     let plot =
         &Plot { size: ((w as f64 / SCALE) as u32, (h as f64 / SCALE) as u32), ..plot.clone() };
     let (base_x, base_y) = area.get_base_pixel();
     let root = area;
-    let labelled: Vec<&Line> = plot.lines.iter().filter(|l| l.label.is_some()).collect();
-    let top = if labelled.is_empty() && plot.note.is_none() && plot.panel.is_none() {
-        TOP_PLAIN
-    } else {
-        TOP_WITH_LEGEND
-    };
+    let top = top_margin(plot);
     let (x_range, y_range) = equalised(plot, top);
     let mut chart = ChartBuilder::on(root)
         .margin_top(s(top))
@@ -480,13 +532,13 @@ fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) {
         ))
         .expect("drawing into a string cannot fail");
     }
-    // The legend strip above the plot area, left-aligned with it.
+    // The legend strip above the plot area, left-aligned with it, wrapping into rows.
     let mut x = Y_LABEL_AREA;
-    let y = top * 0.5;
+    let first_row = TOP_WITH_LEGEND * 0.5;
     if let Some(panel) = &plot.panel {
         root.draw(&Text::new(
             panel.clone(),
-            (s(x), s(y)),
+            (s(x), s(first_row)),
             TextStyle::from((FONT, 15.0 * SCALE, FontStyle::Bold).into_font())
                 .color(&INK)
                 .pos(Pos::new(HPos::Left, VPos::Center)),
@@ -494,18 +546,25 @@ fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) {
         .expect("drawing into a string cannot fail");
         x += text_width(panel, 15.0) * 1.08 + 18.0;
     }
-    for line in labelled {
-        let label = line.label.as_deref().unwrap_or_default();
-        let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
-        stroke_pixels(root, &segment, line.color, line.width.max(2.0), line.dashed);
-        root.draw(&Text::new(
-            label.to_string(),
-            (s(x + 32.0), s(y)),
-            font(15.0).pos(Pos::new(HPos::Left, VPos::Center)),
-        ))
-        .expect("drawing into a string cannot fail");
-        x += 32.0 + text_width(label, 15.0) + 22.0;
+    for (row, entries) in legend_rows(plot).iter().enumerate() {
+        let y = first_row + LEGEND_ROW * row as f64;
+        if row > 0 {
+            x = Y_LABEL_AREA;
+        }
+        for line in entries {
+            let label = line.label.as_deref().unwrap_or_default();
+            let segment = [((x) * SCALE, y * SCALE), ((x + 26.0) * SCALE, y * SCALE)];
+            stroke_pixels(root, &segment, line.color, line.width.max(2.0), line.dashed);
+            root.draw(&Text::new(
+                label.to_string(),
+                (s(x + 32.0), s(y)),
+                font(15.0).pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .expect("drawing into a string cannot fail");
+            x += legend_entry_width(label);
+        }
     }
+    let y = first_row;
     if let Some(note) = &plot.note {
         let right = plot.size.0 as f64 - RIGHT;
         root.draw(&Text::new(
@@ -515,6 +574,25 @@ fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) {
         ))
         .expect("drawing into a string cannot fail");
     }
+    // Point clouds: one path of zero-length round-capped segments per cloud.
+    let mut raw = String::new();
+    for cloud in &plot.scatter {
+        let mut d = String::new();
+        for p in cloud.points.iter().filter(|p| {
+            p.0 >= x_range.0 && p.0 <= x_range.1 && p.1 >= y_range.0 && p.1 <= y_range.1
+        }) {
+            let (px, py) = to_pixels(p);
+            d.push_str(&format!("M{:.0} {:.0}h0", px + base_x as f64, py + base_y as f64));
+        }
+        if !d.is_empty() {
+            let RGBColor(r, g, b) = cloud.color;
+            raw.push_str(&format!(
+                "<path fill=\"none\" stroke=\"#{r:02X}{g:02X}{b:02X}\" stroke-width=\"{:.0}\" stroke-linecap=\"round\" d=\"{d}\"/>\n",
+                cloud.size * SCALE
+            ));
+        }
+    }
+    raw
 }
 
 /// Escapes text for XML.

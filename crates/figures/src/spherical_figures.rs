@@ -149,7 +149,17 @@ fn four_curves() -> Result<Figure, dumbbell::Error> {
     p.lines.push(Line::new(pick(&|a| a.phi()), INK).label("φ"));
     p.lines.push(Line::new(pick(&|a| 10.0 * a.theta_dot()), GREEN).label("10 θ̇"));
     p.lines.push(Line::new(pick(&|a| a.phi_dot()), BLUE).label("φ̇").width(1.5));
-    let fastest = samples.iter().map(|s| s.attitude.phi_dot().abs()).fold(0.0, f64::max);
+    // The peaks of |φ̇| are sharp: locate them where φ̈ = 0 rather than trusting the samples.
+    let extremes = spherical_crossings(
+        &unit_orbit(),
+        &start,
+        12.0,
+        |a| dumbbell::spherical::angular_acceleration_far(&unit_orbit(), a).map_or(f64::NAN, |acc| acc.phi_ddot),
+        Direction::Either,
+        None,
+        &options(),
+    )?;
+    let fastest = extremes.iter().map(|s| s.attitude.phi_dot().abs()).fold(0.0, f64::max);
     let description = format!(
         "Out-of-plane libration: 10θ, φ, 10θ̇ and φ̇ against time for 12 s; φ̇ spikes to about {fastest:.1} rad/s whenever θ comes near zero, and θ̇ reverses there."
     );

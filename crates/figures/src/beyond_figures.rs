@@ -1,0 +1,576 @@
+//! Beyond the appendix: the figures of the part that answers what the appendix leaves open.
+//! Numbers B.n.m: chapter n of the part, figure m. ω = 1 s⁻¹, r1 = 10 m unless stated.
+
+use crate::plot::{
+    self, BLUE, Dot, GREEN, GREY, Guide, INK, Line, ORANGE, PURPLE, Plot, SKY, Scatter, VERMILLION,
+};
+use crate::{Figure, csv, file_id, minus};
+use dumbbell::elliptic::in_plane_period;
+use dumbbell::floquet::{Band, instability_bands, monodromy};
+use dumbbell::inertial::simulate_inertial;
+use dumbbell::integrate::Direction;
+use dumbbell::libration::{
+    in_plane_minimum_tension, out_of_plane_band, out_of_plane_deviation, slack_amplitude,
+};
+use dumbbell::model::EARTH_MASS;
+use dumbbell::periods::in_plane_period_measured;
+use dumbbell::poincare::{lyapunov_exponent, poincare_section, section_start};
+use dumbbell::scenarios::{seed_dumbbell, unit_orbit};
+use dumbbell::simulate::{Options, crossings, simulate};
+use dumbbell::tension::tidal_tension;
+use dumbbell::{
+    CartesianState, Dumbbell, ExactModel, FarModel, Model, Orbit, SeedExactModel, Vector3,
+};
+use std::f64::consts::PI;
+
+type Result<T> = std::result::Result<T, dumbbell::Error>;
+
+fn far() -> FarModel {
+    FarModel::new(seed_dumbbell(), unit_orbit())
+}
+
+fn options(tol: f64) -> Options {
+    Options::with_tolerance(tol).expect("valid tolerance")
+}
+
+fn figure(number: &str, alt: String, caption: String, svg: String, csv: String) -> Figure {
+    Figure { id: file_id(number), number: number.into(), alt, caption, svg, csv }
+}
+
+fn in_plane_start(theta0: f64) -> CartesianState {
+    CartesianState::upper_hemisphere(0.0, 10.0 * theta0.sin(), 0.0, 0.0, 10.0)
+        .expect("inside the sphere")
+}
+
+/// B.1.1: the in-plane period against amplitude, formula and numerics.
+fn nonlinear_period() -> Result<Figure> {
+    let orbit = unit_orbit();
+    let linear = 2.0 * PI / (3f64.sqrt() * orbit.rate());
+    let curve: Vec<(f64, f64)> = (1..=890)
+        .map(|k| {
+            let deg = k as f64 * 0.1;
+            (deg, in_plane_period(&orbit, deg.to_radians()).expect("0 < θ0 < 90°") / linear)
+        })
+        .collect();
+    let degrees: [f64; 9] = [5.0, 15.0, 30.0, 45.0, 60.0, 70.0, 80.0, 85.0, 88.0];
+    let mut worst: f64 = 0.0;
+    let mut rows = vec![];
+    let mut p = Plot::new((0.0, 90.0), (0.9, 3.6), "amplitude θ0 [°]", "period / (2π/√3 ω)");
+    p.lines.push(Line::new(curve, BLUE).label("4K(sin θ0)/(√3 ω), exact"));
+    for deg in degrees {
+        let measured = in_plane_period_measured(&far(), deg.to_radians(), &options(1e-12))?;
+        let exact = in_plane_period(&orbit, deg.to_radians())?;
+        worst = worst.max((measured / exact - 1.0).abs());
+        p.dots.push(Dot { at: (deg, measured / linear), label: String::new(), color: VERMILLION });
+        rows.push(vec![deg, measured, exact]);
+    }
+    let at = |deg: f64| in_plane_period(&orbit, f64::to_radians(deg)).expect("valid") / linear;
+    let description = format!(
+        "The in-plane libration period divided by its small-amplitude value 2π/(√3 ω), against amplitude: 1 at small amplitude, {:.3} at 60°, {:.3} at 85°, diverging toward 90°; numerical periods (dots) lie on the elliptic-integral curve.",
+        at(60.0),
+        at(85.0)
+    );
+    Ok(figure(
+        "B.1.1",
+        description.clone(),
+        format!(
+            "The period of in-plane libration against its amplitude θ0, in units of the small-amplitude period $2\\pi/\\sqrt3\\,\\omega$ (F.5.10). Curve: the exact \
+             pendulum period $4K(\\sin\\theta_0)/\\sqrt3\\,\\omega$; dots: periods measured on the numerical solution of the Cartesian equations by locating successive \
+             crossings of $y = 0$ (the nine agree with the curve to {worst:.0e}). The period is {p60:.3} times the linear one at 60°, {p85:.3} times at 85°, and grows \
+             without bound as the release approaches the horizontal.",
+            p60 = at(60.0),
+            p85 = at(85.0)
+        ),
+        plot::render(&p, "Figure B.1.1: in-plane libration period against amplitude", &description),
+        csv(&["amplitude_deg", "period_measured_s", "period_exact_s"], rows),
+    ))
+}
+
+/// All the bands of instability resolved up to 89.999°: a coarse scan, then a fine one
+/// near 90° where they crowd together.
+pub(crate) fn bands() -> Result<Vec<Band>> {
+    let o = options(1e-11);
+    let mut bands = instability_bands(
+        &far(),
+        0.5f64.to_radians(),
+        89.0f64.to_radians(),
+        355,
+        1e-5f64.to_radians(),
+        &o,
+    )?;
+    bands.extend(instability_bands(
+        &far(),
+        89.0f64.to_radians(),
+        89.999f64.to_radians(),
+        1000,
+        1e-6f64.to_radians(),
+        &o,
+    )?);
+    Ok(bands)
+}
+
+/// B.2.1 and B.2.2: the trace of the monodromy matrix, and growth confirmed by simulation.
+fn stability() -> Result<Vec<Figure>> {
+    let o = options(1e-11);
+    let scan: Vec<(f64, f64)> = (2..=358)
+        .map(|k| {
+            let deg = k as f64 * 0.25;
+            monodromy(&far(), deg.to_radians(), &o).map(|m| (deg, m.trace()))
+        })
+        .collect::<Result<_>>()?;
+    let bands = bands()?;
+    let mut p = Plot::new((0.0, 90.0), (-3.2, 3.2), "in-plane amplitude θ0 [°]", "tr M");
+    p.guides.push(Guide::Horizontal(2.0, "tr M = 2".into()));
+    p.guides.push(Guide::Horizontal(-2.0, "tr M = −2".into()));
+    for band in bands.iter().take(3) {
+        for edge in [band.from, band.to] {
+            p.guides.push(Guide::Vertical(edge.to_degrees(), String::new()));
+        }
+    }
+    p.lines.push(Line::new(scan.clone(), BLUE).label("trace of the monodromy matrix"));
+    let list: Vec<String> = bands
+        .iter()
+        .map(|b| format!("{:.2}°–{:.2}°", b.from.to_degrees(), b.to.to_degrees()))
+        .collect();
+    let first = bands[0];
+    let description = format!(
+        "The trace of the monodromy matrix of out-of-plane perturbations against in-plane amplitude: inside the strip between −2 and 2 up to {:.2}°, then outside it in bands that crowd toward 90°.",
+        first.from.to_degrees()
+    );
+    let trace = figure(
+        "B.2.1",
+        description.clone(),
+        format!(
+            "Stability of in-plane libration against out-of-plane perturbations. The trace of the monodromy matrix $M$ over one libration period, against the amplitude θ0; \
+             the libration is stable where $|\\mathrm{{tr}}\\,M| < 2$ and unstable outside the dashed lines $\\pm 2$. It is stable at every amplitude up to {from:.2}°; the unstable \
+             bands resolved up to 89.999° are {list} (edges by bisection to 1e-5°; the first three are marked). In the first band out-of-plane perturbations grow by up to \
+             {peak:.2}× per period (at {peak_at:.2}°).",
+            from = first.from.to_degrees(),
+            list = list.join(", "),
+            peak = first.peak_growth,
+            peak_at = first.peak_at.to_degrees()
+        ),
+        plot::render(
+            &p,
+            "Figure B.2.1: trace of the monodromy matrix against amplitude",
+            &description,
+        ),
+        csv(&["amplitude_deg", "trace"], scan.iter().map(|&(a, t)| vec![a, t])),
+    );
+
+    // Direct simulation: a nudge of 1e-8 m out of the plane, inside and outside the band.
+    let nudge = 1e-8;
+    let mut q = Plot::new(
+        (0.0, 10.0),
+        (-9.0, -1.0),
+        "libration periods elapsed",
+        "log₁₀ of largest |x| per period [m]",
+    );
+    let mut rows = vec![];
+    let mut texts = vec![];
+    for (deg, color, name) in [
+        (first.peak_at.to_degrees(), VERMILLION, "inside the band"),
+        (45.0, BLUE, "outside, at 45°"),
+    ] {
+        let theta0 = f64::to_radians(deg);
+        let period = in_plane_period(&unit_orbit(), theta0)?;
+        let start = CartesianState::upper_hemisphere(nudge, 10.0 * theta0.sin(), 0.0, 0.0, 10.0)?;
+        let times: Vec<f64> = (0..=2000).map(|k| period * k as f64 / 200.0).collect();
+        let tr = simulate(&far(), &start, &times, &options(1e-12))?;
+        let peaks: Vec<(f64, f64)> = (0..10)
+            .map(|k| {
+                let peak = tr.samples[200 * k..=200 * (k + 1)]
+                    .iter()
+                    .map(|s| s.position.x.abs())
+                    .fold(0.0, f64::max);
+                (k as f64 + 0.5, peak.log10())
+            })
+            .collect();
+        let growth = monodromy(&far(), theta0, &o)?.growth_per_period();
+        let measured = 10f64.powf((peaks[9].1 - peaks[1].1) / 8.0);
+        q.lines.push(Line::new(peaks.clone(), color).label(format!("θ0 = {deg:.2}°, {name}")));
+        if growth > 1.0 {
+            let prediction = vec![(1.5, peaks[1].1), (9.5, peaks[1].1 + 8.0 * growth.log10())];
+            q.lines.push(Line::new(prediction, GREY).dashed().label("Floquet prediction"));
+        }
+        texts.push(format!(
+            "at {deg:.2}° it grows by {measured:.3}× per period (Floquet: {growth:.3}×)"
+        ));
+        rows.extend(peaks.iter().map(|&(k, l)| vec![deg, k, 10f64.powf(l)]));
+    }
+    let description = format!(
+        "Out-of-plane displacement per libration period, on a logarithmic scale, for two in-plane librations nudged 1e-8 m out of the plane: {}.",
+        texts.join("; ")
+    );
+    let growth_figure = figure(
+        "B.2.2",
+        description.clone(),
+        format!(
+            "The Floquet analysis checked by brute force: the full nonlinear equations from an in-plane libration nudged $10^{{-8}}$ m out of the plane, with the largest $|x|$ \
+             in each libration period on a logarithmic scale. Between the second and the tenth period {}. The nudge stays at its own size outside the band.",
+            texts.join(", while ")
+        ),
+        plot::render(&q, "Figure B.2.2: growth of an out-of-plane nudge", &description),
+        csv(&["amplitude_deg", "period", "max_abs_x_m"], rows),
+    );
+    Ok(vec![trace, growth_figure])
+}
+
+/// B.3.1: the minimum tension over an in-plane libration against amplitude.
+fn slack() -> Result<Figure> {
+    let (d, orbit) = (seed_dumbbell(), unit_orbit());
+    let unit = tidal_tension(&d, &orbit);
+    let curve: Vec<(f64, f64)> = (1..=890)
+        .map(|k| {
+            let deg = k as f64 * 0.1;
+            (
+                deg,
+                in_plane_minimum_tension(&d, &orbit, f64::to_radians(deg))
+                    .expect("valid amplitude")
+                    / unit,
+            )
+        })
+        .collect();
+    let mut p = Plot::new(
+        (0.0, 90.0),
+        (-0.3, 1.05),
+        "in-plane amplitude θ0 [°]",
+        "smallest T / (3 m1 ω² r1)",
+    );
+    p.lines.push(Line::new(curve, BLUE).label("closed form"));
+    let threshold = slack_amplitude().to_degrees();
+    p.guides.push(Guide::Horizontal(0.0, "slack".into()));
+    p.guides.push(Guide::Vertical(threshold, format!("{threshold:.2}°")));
+    let mut worst: f64 = 0.0;
+    let mut rows = vec![];
+    for deg in [10.0, 30.0, 45.0, 60.0, 65.0, 70.0, 80.0] {
+        let theta0 = f64::to_radians(deg);
+        let period = in_plane_period(&orbit, theta0)?;
+        let times: Vec<f64> = (0..=4000).map(|k| period * k as f64 / 4000.0).collect();
+        let tr = simulate(&far(), &in_plane_start(theta0), &times, &options(1e-12))?;
+        let sampled = tr.samples.iter().map(|s| s.tension).fold(f64::INFINITY, f64::min);
+        let closed = in_plane_minimum_tension(&d, &orbit, theta0)?;
+        worst = worst.max((sampled - closed).abs() / unit);
+        p.dots.push(Dot { at: (deg, sampled / unit), label: String::new(), color: VERMILLION });
+        rows.push(vec![deg, sampled, closed]);
+    }
+    let description = format!(
+        "The smallest stick tension over an in-plane libration, in units of the static 3 m1 ω² r1, against amplitude: it falls from 1 and crosses zero at {threshold:.2}°."
+    );
+    Ok(figure(
+        "B.3.1",
+        description.clone(),
+        format!(
+            "When does a tether go slack? The smallest tension over one in-plane libration, in units of the static value $3m_1\\omega^2 r_1$, against the amplitude θ0. \
+             Curve: the closed form; dots: the smallest of 4001 samples of $m_1 r_1\\lambda$ over a numerically integrated period (within {worst:.1e} of the curve). \
+             Above θ0 ≈ 16.8° the minimum is $m_1 r_1\\omega^2(3\\cos^2\\theta_0 - \\tfrac12)$, which vanishes at $\\theta_0 = \\arccos(1/\\sqrt6) = {threshold:.3}°$: \
+             beyond it a tether goes slack during every swing, while a rigid stick would be pushed."
+        ),
+        plot::render(&p, "Figure B.3.1: the smallest tension against amplitude", &description),
+        csv(&["amplitude_deg", "min_tension_sampled_N", "min_tension_closed_form_N"], rows),
+    ))
+}
+
+/// B.4.1 and B.4.2: the out-of-plane drift against the second-order theory.
+fn band() -> Result<Vec<Figure>> {
+    let orbit = unit_orbit();
+    let a = 1.0;
+    let start = CartesianState::upper_hemisphere(a, 0.0, 0.0, 0.0, 10.0)?;
+    let times: Vec<f64> = (0..=4200).map(|k| k as f64 * 0.01).collect();
+    let tr = simulate(&far(), &start, &times, &options(1e-12))?;
+    let theory: Vec<(f64, f64)> =
+        tr.samples.iter().map(|s| (s.t, out_of_plane_deviation(&orbit, 10.0, a, s.t))).collect();
+    let worst =
+        tr.samples.iter().zip(&theory).map(|(s, t)| (s.position.y - t.1).abs()).fold(0.0, f64::max);
+    let mut p = Plot::new((0.0, 42.0), (-0.065, 0.065), "t [s]", "y [m]");
+    p.lines.push(
+        Line::new(tr.samples.iter().map(|s| (s.t, s.position.y)).collect(), BLUE)
+            .label("numerical"),
+    );
+    p.lines.push(
+        Line::new(theory.clone(), VERMILLION).dashed().width(1.5).label("second-order theory"),
+    );
+    let width = out_of_plane_band(10.0, a);
+    p.guides.push(Guide::Horizontal(width, format!("band ±{width:.4} m")));
+    p.guides.push(Guide::Horizontal(-width, String::new()));
+    let description = format!(
+        "The sideways drift y(t) of out-of-plane libration from x = 1 m, numerical and from the second-order theory, over 42 s: they differ by at most {worst:.1e} m within the band ±{width:.4} m."
+    );
+    let series = figure(
+        "B.4.1",
+        description.clone(),
+        format!(
+            "The out-of-plane band explained. From $x(0) = a = 1$ m, at rest, $m_1$ drifts sideways as $y(t) \\approx (a^2/r_1)\\,[\\tfrac{{8}}{{13\\sqrt3}}\\sin\\sqrt3\\omega t - \\tfrac{{2}}{{13}}\\sin 4\\omega t]$: \
+             a free in-plane oscillation at √3 ω driven by the Coriolis force of the vertical bobbing at 4ω. Theory (dashed) and numerics (solid) differ by at most \
+             {worst:.1e} m over 42 s; the band's half-width is the sum of the two amplitudes, $0.509\\,a^2/r_1$ = {width:.4} m (dashed lines)."
+        ),
+        plot::render(&p, "Figure B.4.1: the out-of-plane drift and its theory", &description),
+        csv(
+            &["t", "y_numerical", "y_theory"],
+            tr.samples.iter().zip(&theory).map(|(s, t)| vec![s.t, s.position.y, t.1]),
+        ),
+    );
+
+    let amplitudes = [0.1, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 7.0, 9.0];
+    let mut numeric = vec![];
+    for &a in &amplitudes {
+        let start = CartesianState::upper_hemisphere(a, 0.0, 0.0, 0.0, 10.0)?;
+        let hits = crossings(
+            &far(),
+            &start,
+            400.0,
+            |s| s.velocity.y,
+            Direction::Either,
+            None,
+            &options(1e-11),
+        )?;
+        numeric.push(hits.iter().map(|s| s.position.y.abs()).fold(0.0, f64::max));
+    }
+    let mut q =
+        Plot::new((-1.1, 1.05), (-3.5, 1.2), "log₁₀ a [m]", "log₁₀ largest |y| over 400 s [m]");
+    q.lines.push(
+        Line::new(
+            vec![
+                (-1.1, (out_of_plane_band(10.0, 10f64.powf(-1.1))).log10()),
+                (1.05, (out_of_plane_band(10.0, 10f64.powf(1.05))).log10()),
+            ],
+            VERMILLION,
+        )
+        .dashed()
+        .label("0.509 a²/r1"),
+    );
+    q.lines.push(
+        Line::new(
+            amplitudes.iter().zip(&numeric).map(|(a, y)| (a.log10(), y.log10())).collect(),
+            BLUE,
+        )
+        .label("numerical"),
+    );
+    for (a, y) in amplitudes.iter().zip(&numeric) {
+        q.dots.push(Dot { at: (a.log10(), y.log10()), label: String::new(), color: BLUE });
+    }
+    let ratio = |i: usize| numeric[i] / out_of_plane_band(10.0, amplitudes[i]);
+    let description = format!(
+        "The width of the out-of-plane band against release distance a, log–log: the numerical widths follow 0.509 a²/r1 for small a ({:.3} of it at a = 0.1 m) and fall below it at large a ({:.2} at a = 9 m).",
+        ratio(0),
+        ratio(8)
+    );
+    let scaling = figure(
+        "B.4.2",
+        description.clone(),
+        format!(
+            "How the band scales: the largest $|y|$ over 400 s (found at the zeros of $\\dot y$) against the release distance $a$, on logarithmic axes, with the \
+             second-order result $0.509\\,a^2/r_1$ dashed. The measured width is {r0:.3} of the theory at $a$ = 0.1 m and {r3:.3} at 1 m; by $a$ = 9 m, where the appendix \
+             saw the band disappear (F.10.12), it is {r8:.2} of it — the quadratic law, and the very idea of a thin band, hold only for small tilts.",
+            r0 = ratio(0),
+            r3 = ratio(3),
+            r8 = ratio(8)
+        ),
+        plot::render(&q, "Figure B.4.2: band width against amplitude", &description),
+        csv(
+            &["a_m", "largest_abs_y_m", "theory_m"],
+            amplitudes.iter().zip(&numeric).map(|(a, y)| vec![*a, *y, out_of_plane_band(10.0, *a)]),
+        ),
+    );
+    Ok(vec![series, scaling])
+}
+
+/// B.5.1: Poincaré sections at four values of the Jacobi integral.
+fn sections() -> Result<Figure> {
+    let o = options(1e-10);
+    let palette = [BLUE, VERMILLION, GREEN, ORANGE, PURPLE, SKY, INK, GREY];
+    let mut panels = vec![];
+    let mut rows = vec![];
+    for jacobi in [-100.0, -40.0, -20.0, -10.0] {
+        // On the section (y = 0), at ẋ = 0, the level J is reachable out to x² ≤ (3ω²r1² + 2J)/(4ω²).
+        let reach = ((300.0 + 2.0 * jacobi) / 4.0f64).sqrt();
+        let mut p = Plot::new(
+            (-1.1 * reach, 1.1 * reach),
+            (-1.1 * 2.0 * reach, 1.1 * 2.0 * reach),
+            "x [m]",
+            "ẋ [m/s]",
+        );
+        p.size = (450, 400);
+        p.panel = Some(format!("J = {jacobi} J/kg"));
+        for (k, fraction) in [0.02, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9].into_iter().enumerate() {
+            let start = section_start(&far(), jacobi, fraction * reach, 0.0)?;
+            let points = poincare_section(&far(), &start, 220, &o)?;
+            rows.extend(points.iter().map(|&(x, v)| vec![jacobi, fraction, x, v]));
+            p.scatter.push(Scatter { points, color: palette[k % palette.len()], size: 1.6 });
+        }
+        panels.push(p);
+    }
+    let regular = lyapunov_exponent(&far(), &section_start(&far(), -100.0, 2.0, 0.0)?, 1000.0, &o)?;
+    let chaotic = lyapunov_exponent(
+        &far(),
+        &section_start(&far(), -20.0, 0.02 * (260.0f64 / 4.0).sqrt(), 0.0)?,
+        1000.0,
+        &o,
+    )?;
+    let description = "Poincaré sections of the far model at Jacobi integrals −100, −40, −20 and −10 J/kg: the crossings of y = 0 with ẏ > 0, as points (x, ẋ) of seven orbits each; closed curves at −100 and −40, a scattered sea around the origin at −20 and −10.".to_string();
+    Ok(figure(
+        "B.5.1",
+        description.clone(),
+        format!(
+            "Do the orbits close? Each panel shows where seven orbits with the same Jacobi integral $J$ cross the plane $y = 0$ going toward $+y$, as points $(x, \\dot x)$, \
+             220 crossings each (ω = 1 s⁻¹, r1 = 10 m). At $J = -100$ and $-40$ J/kg every orbit traces a closed curve: it lies on a torus, quasi-periodic, never closing \
+             but never wandering either (its finite-time Lyapunov exponent over 1000 s is {regular:.4} s⁻¹). At $J = -20$ and $-10$ J/kg — the levels of in-plane \
+             librations of about 69° to 75°, inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
+             exponent of {chaotic:.3} s⁻¹ for the orbit started at $x = 0.02\\,x_{{\\max}}$ at $J = -20$."
+        ),
+        plot::render_grid(
+            &panels,
+            2,
+            (900, 800),
+            "Figure B.5.1: Poincaré sections at four Jacobi integrals",
+            &description,
+        ),
+        csv(&["jacobi_J_per_kg", "start_fraction", "x_m", "x_dot_m_per_s"], rows),
+    ))
+}
+
+/// The largest difference in in-plane angle over three orbits between `model` and the
+/// inertial two-body simulation, for a 0.2 rad libration, with r1 = ε b in a 400 km orbit.
+fn gap(epsilon: f64, m2: f64, which: usize) -> Result<(f64, Vec<(f64, f64)>)> {
+    let orbit = Orbit::from_radius(6.778e6, EARTH_MASS)?;
+    let r1 = epsilon * orbit.radius();
+    let d = Dumbbell::new(1.0, m2, r1)?;
+    let start = CartesianState::new(
+        Vector3::new(0.0, r1 * 0.2f64.sin(), r1 * 0.2f64.cos()),
+        Vector3::zeros(),
+        r1,
+    )?;
+    let times: Vec<f64> = (0..=300).map(|k| k as f64 * 3.0 * orbit.period() / 300.0).collect();
+    let inertial = simulate_inertial(&d, &orbit, &start, &times, &options(1e-12))?;
+    let model: Box<dyn Model> = match which {
+        0 => Box::new(FarModel::new(d, orbit)),
+        1 => Box::new(ExactModel::new(d, orbit)),
+        _ => Box::new(SeedExactModel::new(d, orbit)),
+    };
+    let tr = simulate(model.as_ref(), &start, &times, &options(1e-12))?;
+    let angle = |u: &Vector3<f64>| u.y.atan2(u.z);
+    let series: Vec<(f64, f64)> = tr
+        .samples
+        .iter()
+        .zip(&inertial)
+        .map(|(a, b)| (a.t / orbit.period(), angle(&a.position) - angle(&b.state.position())))
+        .collect();
+    Ok((series.iter().map(|p| p.1.abs()).fold(0.0, f64::max), series))
+}
+
+const MODELS: [(&str, plotters::style::RGBColor); 3] =
+    [("far", BLUE), ("consistent exact", GREEN), ("seed's m1-only", VERMILLION)];
+
+/// B.6.1: the three rotating-frame models against first principles, as r1/b grows.
+fn far_approximation() -> Result<Figure> {
+    let eps = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2];
+    let mut p = Plot::new(
+        (-3.1, -1.2),
+        (-6.0, 0.5),
+        "log₁₀ (r1/b)",
+        "log₁₀ largest |Δθ| over 3 orbits [rad]",
+    );
+    let mut rows = vec![];
+    let mut slopes = vec![];
+    for (which, (name, color)) in MODELS.iter().enumerate() {
+        for (m2, dashed) in [(1.0, false), (3.0, true)] {
+            let gaps: Vec<f64> =
+                eps.iter().map(|&e| gap(e, m2, which).map(|g| g.0)).collect::<Result<_>>()?;
+            let points: Vec<(f64, f64)> =
+                eps.iter().zip(&gaps).map(|(e, g)| (e.log10(), g.log10())).collect();
+            let slope = (points[3].1 - points[0].1) / (points[3].0 - points[0].0);
+            slopes
+                .push(format!("{name}{}: {slope:.2}", if m2 == 1.0 { "" } else { " (m2 = 3 m1)" }));
+            let line = Line::new(points, *color)
+                .label(format!("{name}{}", if m2 == 1.0 { ", m1 = m2" } else { ", m2 = 3 m1" }));
+            p.lines.push(if dashed { line.dashed() } else { line });
+            rows.extend(eps.iter().zip(&gaps).map(|(e, g)| vec![which as f64, m2, *e, *g]));
+        }
+    }
+    p.size = (800, 520);
+    let description = format!(
+        "The largest angle error of each rotating-frame model against the inertial two-body simulation over three orbits, against r1/b, log–log; slopes over r1/b from 0.001 to 0.01: {}.",
+        slopes.join("; ")
+    );
+    Ok(figure(
+        "B.6.1",
+        description.clone(),
+        format!(
+            "How good is the far approximation? The largest difference in the in-plane angle over three orbits between each rotating-frame model and the first-principles \
+             simulation of Chapter 7 of this part, for a 0.2 rad libration in a 400 km orbit, against $r_1/b$ (solid: equal masses; dashed: $m_2 = 3m_1$). Slopes from \
+             $r_1/b = 10^{{-3}}$ to $10^{{-2}}$: {}. So the far model errs at second order for equal masses but first order otherwise; the consistent exact model at second \
+             order always (what remains is the centre of mass's own orbit, assumed circular); the appendix's m1-only equations at first order always.",
+            slopes.join(", ")
+        ),
+        plot::render(&p, "Figure B.6.1: model errors against r1/b", &description),
+        csv(
+            &["model (0 far, 1 exact, 2 seed)", "m2_over_m1", "r1_over_b", "max_abs_dtheta_rad"],
+            rows,
+        ),
+    ))
+}
+
+/// B.7.1: a real 20 km tether: each model's angle error against first principles, in time.
+fn first_principles() -> Result<Figure> {
+    let epsilon = 1e4 / 6.778e6;
+    let mut top = Plot::new((0.0, 3.0), (-20.0, 20.0), "t [orbits]", "Δθ [mrad]");
+    let mut bottom = Plot::new((0.0, 3.0), (-250.0, 250.0), "t [orbits]", "Δθ [µrad]");
+    let mut rows = vec![];
+    let mut peaks = vec![];
+    for (which, (name, color)) in MODELS.iter().enumerate() {
+        let (peak, series) = gap(epsilon, 1.0, which)?;
+        peaks.push(peak);
+        if which == 2 {
+            top.lines.push(
+                Line::new(series.iter().map(|p| (p.0, 1e3 * p.1)).collect(), *color)
+                    .label(format!("{name} − inertial")),
+            );
+        } else {
+            bottom.lines.push(
+                Line::new(series.iter().map(|p| (p.0, 1e6 * p.1)).collect(), *color)
+                    .label(format!("{name} − inertial")),
+            );
+        }
+        rows.extend(series.iter().map(|p| vec![which as f64, p.0, p.1]));
+    }
+    let description = format!(
+        "Angle errors in time for a 20 km tether (two equal masses, 10 km each side) librating by 0.2 rad in a 400 km orbit: the seed's m1-only model drifts to {:.1} mrad in three orbits, the far and consistent models stay within {:.0} and {:.0} µrad.",
+        1e3 * peaks[2],
+        1e6 * peaks[0],
+        1e6 * peaks[1]
+    );
+    Ok(figure(
+        "B.7.1",
+        description.clone(),
+        format!(
+            "Validation from first principles, for a real tether: two equal masses 20 km apart ($r_1/b$ = {epsilon:.2e}) in a 400 km orbit, librating by 0.2 rad. Both masses \
+             are integrated in the inertial frame under inverse-square gravity with a rigid stick, and the angle is read in the orbital frame of their centre of mass. The \
+             differences from the rotating-frame models over three orbits: the appendix's m1-only equations (top) drift by up to {seed:.1} mrad; the far and the consistent \
+             exact models (bottom) stay within {far:.0} and {exact:.0} µrad, the residue of the centre of mass's slightly non-circular orbit.",
+            seed = 1e3 * peaks[2],
+            far = 1e6 * peaks[0],
+            exact = 1e6 * peaks[1]
+        ),
+        plot::render_grid(
+            &[top, bottom],
+            1,
+            (800, 640),
+            "Figure B.7.1: model errors in time for a 20 km tether",
+            &description,
+        ),
+        csv(&["model (0 far, 1 exact, 2 seed)", "t_orbits", "dtheta_rad"], rows),
+    ))
+}
+
+/// The figures of the part "Beyond the appendix", in book order.
+pub fn all() -> Result<Vec<Figure>> {
+    let mut figures = vec![nonlinear_period()?];
+    figures.extend(stability()?);
+    figures.push(slack()?);
+    figures.extend(band()?);
+    figures.push(sections()?);
+    figures.push(far_approximation()?);
+    figures.push(first_principles()?);
+    let _ = minus;
+    Ok(figures)
+}
