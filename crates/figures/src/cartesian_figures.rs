@@ -135,7 +135,9 @@ fn in_plane_traces() -> Result<Vec<Figure>, dumbbell::Error> {
 }
 
 /// F.10.10 and F.10.11: out-of-plane libration from x = 1 m, y = 0 at rest, which stays
-/// within a narrow band about the plane y = 0.
+/// within a narrow band about the plane y = 0. The end times are the appendix's own; 3.14 s
+/// is its rounded π, kept as the seed has it.
+#[allow(clippy::approx_constant)]
 fn out_of_plane_traces() -> Result<Vec<Figure>, dumbbell::Error> {
     let start = cartesian_out_of_plane();
     let ends = [3.14, 4.1, 8.2, 15.9, 21.0, 41.6];

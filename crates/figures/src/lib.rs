@@ -107,26 +107,6 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
     out
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn figure_numbers_become_sortable_file_names() {
-        assert_eq!(file_id("F.7.4a"), "f07-04a");
-        assert_eq!(file_id("F.10.11"), "f10-11");
-        assert_eq!(file_id("F.1.1"), "f01-01");
-        assert_eq!(file_id("B.2.1"), "b02-01");
-    }
-
-    #[test]
-    fn wrapped_angles_are_not_joined_across_the_jump() {
-        let runs =
-            wrapped_runs(&[(0.0, 6.0), (1.0, 6.2), (2.0, 0.1), (3.0, 0.3)], std::f64::consts::TAU);
-        assert_eq!(runs, vec![vec![(0.0, 6.0), (1.0, 6.2)], vec![(2.0, 0.1), (3.0, 0.3)]]);
-    }
-}
-
 /// Every figure of the book, in book order.
 pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
     let mut figures = vec![geometry_figure::figure()?];
@@ -184,4 +164,24 @@ pub fn stale(figures: &[Figure], dir: &Path) -> Vec<String> {
         }
     }
     problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figure_numbers_become_sortable_file_names() {
+        assert_eq!(file_id("F.7.4a"), "f07-04a");
+        assert_eq!(file_id("F.10.11"), "f10-11");
+        assert_eq!(file_id("F.1.1"), "f01-01");
+        assert_eq!(file_id("B.2.1"), "b02-01");
+    }
+
+    #[test]
+    fn wrapped_angles_are_not_joined_across_the_jump() {
+        let runs =
+            wrapped_runs(&[(0.0, 6.0), (1.0, 6.2), (2.0, 0.1), (3.0, 0.3)], std::f64::consts::TAU);
+        assert_eq!(runs, vec![vec![(0.0, 6.0), (1.0, 6.2)], vec![(2.0, 0.1), (3.0, 0.3)]]);
+    }
 }

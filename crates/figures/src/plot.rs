@@ -184,7 +184,8 @@ fn legend_entry_width(label: &str) -> f64 {
 /// The legend's rows: entries flow left to right and wrap at the plot's right edge.
 fn legend_rows(plot: &Plot) -> Vec<Vec<&Line>> {
     let right = plot.size.0 as f64 - RIGHT;
-    let mut x = Y_LABEL_AREA + plot.panel.as_ref().map_or(0.0, |p| text_width(p, 15.0) * 1.08 + 18.0);
+    let mut x =
+        Y_LABEL_AREA + plot.panel.as_ref().map_or(0.0, |p| text_width(p, 15.0) * 1.08 + 18.0);
     let mut rows: Vec<Vec<&Line>> = vec![vec![]];
     for line in plot.lines.iter().filter(|l| l.label.is_some()) {
         let width = legend_entry_width(line.label.as_deref().unwrap_or_default());

@@ -161,6 +161,9 @@ pub fn render(sketch: &Sketch, title: &str, description: &str) -> String {
     plot::finish(svg, sketch.size, title, description)
 }
 
+/// Polylines in screen pixels.
+pub type Runs = Vec<Vec<(f64, f64)>>;
+
 /// An orthographic camera: looks at the origin from azimuth `azimuth` (rad, from +x toward
 /// +y) and elevation `elevation` (rad above the x–y plane), with +z drawn upward.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -194,10 +197,7 @@ impl Camera {
 
     /// A 3-D polyline split into runs in front of and behind the plane through the origin
     /// facing the viewer: (front runs, back runs), each in screen px.
-    pub fn split_by_depth(
-        &self,
-        points: &[[f64; 3]],
-    ) -> (Vec<Vec<(f64, f64)>>, Vec<Vec<(f64, f64)>>) {
+    pub fn split_by_depth(&self, points: &[[f64; 3]]) -> (Runs, Runs) {
         let (mut front, mut back) = (vec![], vec![]);
         let mut current: Vec<(f64, f64)> = vec![];
         let mut current_front = None;

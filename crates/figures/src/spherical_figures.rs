@@ -154,7 +154,10 @@ fn four_curves() -> Result<Figure, dumbbell::Error> {
         &unit_orbit(),
         &start,
         12.0,
-        |a| dumbbell::spherical::angular_acceleration_far(&unit_orbit(), a).map_or(f64::NAN, |acc| acc.phi_ddot),
+        |a| {
+            dumbbell::spherical::angular_acceleration_far(&unit_orbit(), a)
+                .map_or(f64::NAN, |acc| acc.phi_ddot)
+        },
         Direction::Either,
         None,
         &options(),

@@ -203,9 +203,15 @@ pub fn check(book: &Path) -> Result<String> {
             }
         }
     }
+    let searchable = files.iter().any(|p| {
+        p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with("searchindex"))
+    });
+    if !searchable {
+        problems.insert("no search index (searchindex*.js) was built".to_string());
+    }
     if problems.is_empty() {
         Ok(format!(
-            "{} pages, {} stylesheets: {links} internal links and {anchors} anchors resolve, {resources} local resources exist, nothing external is loaded",
+            "{} pages, {} stylesheets: {links} internal links and {anchors} anchors resolve, {resources} local resources exist, nothing external is loaded, search index built",
             pages.len(),
             stylesheets.len()
         ))
