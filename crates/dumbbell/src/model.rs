@@ -11,6 +11,9 @@ pub const GRAVITATIONAL_CONSTANT: f64 = 6.674_30e-11;
 /// The mass of the Earth M_E, kg: the WGS 84 value of G·M_E = 3.986004418e14 m³ s⁻² divided by G.
 pub const EARTH_MASS: f64 = 3.986_004_418e14 / GRAVITATIONAL_CONSTANT;
 
+/// The Earth's equatorial radius, m (WGS 84): for turning orbit radii into altitudes.
+pub const EARTH_EQUATORIAL_RADIUS: f64 = 6.378_137e6;
+
 /// A dumbbell satellite: mass m1 at distance r1 from the centre of mass, mass m2 at the
 /// opposite end, at distance r2 = (m1/m2) r1 (F.1.9).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -12,7 +12,7 @@ use dumbbell::integrate::Direction;
 use dumbbell::libration::{
     in_plane_minimum_tension, out_of_plane_band, out_of_plane_deviation, slack_amplitude,
 };
-use dumbbell::model::EARTH_MASS;
+use dumbbell::model::{EARTH_EQUATORIAL_RADIUS, EARTH_MASS};
 use dumbbell::periods::in_plane_period_measured;
 use dumbbell::poincare::{lyapunov_exponent, poincare_section, section_start};
 use dumbbell::scenarios::{seed_dumbbell, unit_orbit};
@@ -263,8 +263,9 @@ fn slack() -> Result<Figure> {
         format!(
             "When does a tether go slack? The smallest tension over one in-plane libration, in units of the static value $3m_1\\omega^2 r_1$, against the amplitude θ0. \
              Curve: the closed form; dots: the smallest of 4001 samples of $m_1 r_1\\lambda$ over a numerically integrated period (within {worst:.1e} of the curve). \
-             Above θ0 ≈ 16.8° the minimum is $m_1 r_1\\omega^2(3\\cos^2\\theta_0 - \\tfrac12)$, which vanishes at $\\theta_0 = \\arccos(1/\\sqrt6) = {threshold:.3}°$: \
-             beyond it a tether goes slack during every swing, while a rigid stick would be pushed."
+             Above θ0 = arcsin(√3/6) = {vertex:.2}° the minimum is $m_1 r_1\\omega^2(3\\cos^2\\theta_0 - \\tfrac12)$, which vanishes at $\\theta_0 = \\arccos(1/\\sqrt6) = {threshold:.3}°$: \
+             beyond it a tether goes slack during every swing, while a rigid stick would be pushed.",
+            vertex = (3f64.sqrt() / 6.0).asin().to_degrees()
         ),
         plot::render(&p, "Figure B.3.1: the smallest tension against amplitude", &description),
         csv(&["amplitude_deg", "min_tension_sampled_N", "min_tension_closed_form_N"], rows),
@@ -302,7 +303,8 @@ fn band() -> Result<Vec<Figure>> {
         format!(
             "The out-of-plane band explained. From $x(0) = a = 1$ m, at rest, $m_1$ drifts sideways as $y(t) \\approx (a^2/r_1)\\,[\\tfrac{{8}}{{13\\sqrt3}}\\sin\\sqrt3\\omega t - \\tfrac{{2}}{{13}}\\sin 4\\omega t]$: \
              a free in-plane oscillation at √3 ω driven by the Coriolis force of the vertical bobbing at 4ω. Theory (dashed) and numerics (solid) differ by at most \
-             {worst:.1e} m over 42 s; the band's half-width is the sum of the two amplitudes, $0.509\\,a^2/r_1$ = {width:.4} m (dashed lines)."
+             {worst:.1e} m over 42 s; the band's half-width is the sum of the two amplitudes, ${c:.3}\\,a^2/r_1$ = {width:.4} m (dashed lines).",
+            c = out_of_plane_band(1.0, 1.0)
         ),
         plot::render(&p, "Figure B.4.1: the out-of-plane drift and its theory", &description),
         csv(
@@ -337,7 +339,7 @@ fn band() -> Result<Vec<Figure>> {
             VERMILLION,
         )
         .dashed()
-        .label("0.509 a²/r1"),
+        .label(format!("{:.3} a²/r1", out_of_plane_band(1.0, 1.0))),
     );
     q.lines.push(
         Line::new(
@@ -351,20 +353,22 @@ fn band() -> Result<Vec<Figure>> {
     }
     let ratio = |i: usize| numeric[i] / out_of_plane_band(10.0, amplitudes[i]);
     let description = format!(
-        "The width of the out-of-plane band against release distance a, log–log: the numerical widths follow 0.509 a²/r1 for small a ({:.3} of it at a = 0.1 m) and fall below it at large a ({:.2} at a = 9 m).",
+        "The width of the out-of-plane band against release distance a, log–log: the numerical widths follow {c:.3} a²/r1 for small a ({:.3} of it at a = 0.1 m) and fall below it at large a ({:.2} at a = 9 m).",
         ratio(0),
-        ratio(8)
+        ratio(8),
+        c = out_of_plane_band(1.0, 1.0)
     );
     let scaling = figure(
         "B.4.2",
         description.clone(),
         format!(
             "How the band scales: the largest $|y|$ over 400 s (found at the zeros of $\\dot y$) against the release distance $a$, on logarithmic axes, with the \
-             second-order result $0.509\\,a^2/r_1$ dashed. The measured width is {r0:.3} of the theory at $a$ = 0.1 m and {r3:.3} at 1 m; by $a$ = 9 m, where the appendix \
+             second-order result ${c:.3}\\,a^2/r_1$ dashed. The measured width is {r0:.3} of the theory at $a$ = 0.1 m and {r3:.3} at 1 m; by $a$ = 9 m, where the appendix \
              saw the band disappear (F.10.12), it is {r8:.2} of it — the quadratic law, and the very idea of a thin band, hold only for small tilts.",
             r0 = ratio(0),
             r3 = ratio(3),
-            r8 = ratio(8)
+            r8 = ratio(8),
+            c = out_of_plane_band(1.0, 1.0)
         ),
         plot::render(&q, "Figure B.4.2: band width against amplitude", &description),
         csv(
@@ -373,6 +377,12 @@ fn band() -> Result<Vec<Figure>> {
         ),
     );
     Ok(vec![series, scaling])
+}
+
+/// The in-plane amplitude (°) of a libration at rest on the vertical plane x = 0 with Jacobi
+/// integral J: J = ½ω²(x² − 3z²) = −(3/2) ω² r1² cos²θ0 there (ω = 1 s⁻¹, r1 = 10 m).
+fn amplitude_of(jacobi: f64) -> f64 {
+    (-2.0 * jacobi / 300.0).sqrt().acos().to_degrees()
 }
 
 /// B.5.1: Poincaré sections at four values of the Jacobi integral.
@@ -415,8 +425,10 @@ fn sections() -> Result<Figure> {
             "Do the orbits close? Each panel shows where seven orbits with the same Jacobi integral $J$ cross the plane $y = 0$ going toward $+y$, as points $(x, \\dot x)$, \
              220 crossings each (ω = 1 s⁻¹, r1 = 10 m). At $J = -100$ and $-40$ J/kg every orbit traces a closed curve: it lies on a torus, quasi-periodic, never closing \
              but never wandering either (its finite-time Lyapunov exponent over 1000 s is {regular:.4} s⁻¹). At $J = -20$ and $-10$ J/kg — the levels of in-plane \
-             librations of about 69° to 75°, inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
-             exponent of {chaotic:.3} s⁻¹ for the orbit started at $x = 0.02\\,x_{{\\max}}$ at $J = -20$."
+             librations of {a20:.1}° and {a10:.1}° (at rest with $x = 0$, $J = -\\tfrac32\\omega^2 r_1^2\\cos^2\\theta_0$), inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
+             exponent of {chaotic:.3} s⁻¹ for the orbit started at $x = 0.02\\,x_{{\\max}}$ at $J = -20$.",
+            a20 = amplitude_of(-20.0),
+            a10 = amplitude_of(-10.0)
         ),
         plot::render_grid(
             &panels,
@@ -429,10 +441,18 @@ fn sections() -> Result<Figure> {
     ))
 }
 
+/// The orbit of the first-principles comparisons: b = 6778 km, about 400 km up.
+const COMPARISON_RADIUS: f64 = 6.778e6;
+
+/// Its altitude above the equator, km.
+fn comparison_altitude() -> f64 {
+    (COMPARISON_RADIUS - EARTH_EQUATORIAL_RADIUS) / 1e3
+}
+
 /// The largest difference in in-plane angle over three orbits between `model` and the
-/// inertial two-body simulation, for a 0.2 rad libration, with r1 = ε b in a 400 km orbit.
+/// inertial two-body simulation, for a 0.2 rad libration, with r1 = ε b.
 fn gap(epsilon: f64, m2: f64, which: usize) -> Result<(f64, Vec<(f64, f64)>)> {
-    let orbit = Orbit::from_radius(6.778e6, EARTH_MASS)?;
+    let orbit = Orbit::from_radius(COMPARISON_RADIUS, EARTH_MASS)?;
     let r1 = epsilon * orbit.radius();
     let d = Dumbbell::new(1.0, m2, r1)?;
     let start = CartesianState::new(
@@ -497,10 +517,11 @@ fn far_approximation() -> Result<Figure> {
         description.clone(),
         format!(
             "How good is the far approximation? The largest difference in the in-plane angle over three orbits between each rotating-frame model and the first-principles \
-             simulation of Chapter 7 of this part, for a 0.2 rad libration in a 400 km orbit, against $r_1/b$ (solid: equal masses; dashed: $m_2 = 3m_1$). Slopes from \
+             simulation of Chapter 7 of this part, for a 0.2 rad libration in a {altitude:.0} km orbit, against $r_1/b$ (solid: equal masses; dashed: $m_2 = 3m_1$). Slopes from \
              $r_1/b = 10^{{-3}}$ to $10^{{-2}}$: {}. So the far model errs at second order for equal masses but first order otherwise; the consistent exact model at second \
              order always (what remains is the centre of mass's own orbit, assumed circular); the appendix's m1-only equations at first order always.",
-            slopes.join(", ")
+            slopes.join(", "),
+            altitude = comparison_altitude()
         ),
         plot::render(&p, "Figure B.6.1: model errors against r1/b", &description),
         csv(
@@ -512,7 +533,8 @@ fn far_approximation() -> Result<Figure> {
 
 /// B.7.1: a real 20 km tether: each model's angle error against first principles, in time.
 fn first_principles() -> Result<Figure> {
-    let epsilon = 1e4 / 6.778e6;
+    let r1 = 1e4;
+    let epsilon = r1 / COMPARISON_RADIUS;
     let mut top = Plot::new((0.0, 3.0), (-20.0, 20.0), "t [orbits]", "Δθ [mrad]");
     let mut bottom = Plot::new((0.0, 3.0), (-250.0, 250.0), "t [orbits]", "Δθ [µrad]");
     let mut rows = vec![];
@@ -534,28 +556,33 @@ fn first_principles() -> Result<Figure> {
         rows.extend(series.iter().map(|p| vec![which as f64, p.0, p.1]));
     }
     let description = format!(
-        "Angle errors in time for a 20 km tether (two equal masses, 10 km each side) librating by 0.2 rad in a 400 km orbit: the seed's m1-only model drifts to {:.1} mrad in three orbits, the far and consistent models stay within {:.0} and {:.0} µrad.",
+        "Angle errors in time for a {length:.0} km tether (two equal masses, {arm:.0} km each side) librating by 0.2 rad in a {altitude:.0} km orbit: the seed's m1-only model drifts to {:.1} mrad in three orbits, the far and consistent models stay within {:.0} and {:.0} µrad.",
         1e3 * peaks[2],
         1e6 * peaks[0],
-        1e6 * peaks[1]
+        1e6 * peaks[1],
+        length = 2.0 * r1 / 1e3,
+        arm = r1 / 1e3,
+        altitude = comparison_altitude()
     );
     Ok(figure(
         "B.7.1",
         description.clone(),
         format!(
-            "Validation from first principles, for a real tether: two equal masses 20 km apart ($r_1/b$ = {epsilon:.2e}) in a 400 km orbit, librating by 0.2 rad. Both masses \
+            "Validation from first principles, for a real tether: two equal masses {length:.0} km apart ($r_1/b$ = {epsilon:.2e}) in a {altitude:.0} km orbit, librating by 0.2 rad. Both masses \
              are integrated in the inertial frame under inverse-square gravity with a rigid stick, and the angle is read in the orbital frame of their centre of mass. The \
              differences from the rotating-frame models over three orbits: the appendix's m1-only equations (top) drift by up to {seed:.1} mrad; the far and the consistent \
              exact models (bottom) stay within {far:.0} and {exact:.0} µrad, the residue of the centre of mass's slightly non-circular orbit.",
             seed = 1e3 * peaks[2],
             far = 1e6 * peaks[0],
-            exact = 1e6 * peaks[1]
+            exact = 1e6 * peaks[1],
+            length = 2.0 * r1 / 1e3,
+            altitude = comparison_altitude()
         ),
         plot::render_grid(
             &[top, bottom],
             1,
             (800, 640),
-            "Figure B.7.1: model errors in time for a 20 km tether",
+            &format!("Figure B.7.1: model errors in time for a {:.0} km tether", 2.0 * r1 / 1e3),
             &description,
         ),
         csv(&["model (0 far, 1 exact, 2 seed)", "t_orbits", "dtheta_rad"], rows),
