@@ -353,7 +353,7 @@ fn band() -> Result<Vec<Figure>> {
     }
     let ratio = |i: usize| numeric[i] / out_of_plane_band(10.0, amplitudes[i]);
     let description = format!(
-        "The width of the out-of-plane band against release distance a, log–log: the numerical widths follow {c:.3} a²/r1 for small a ({:.3} of it at a = 0.1 m) and fall below it at large a ({:.2} at a = 9 m).",
+        "The width of the out-of-plane band against release distance a, log–log: the numerical widths follow {c:.3} a²/r1 for small a ({:.3} of it at a = 0.1 m) and depart from it at large a ({:.2} of it at a = 9 m).",
         ratio(0),
         ratio(8),
         c = out_of_plane_band(1.0, 1.0)
