@@ -27,7 +27,8 @@ pub trait Model {
 }
 
 // ANCHOR: applied_acceleration_far
-/// The applied acceleration of the far model, m/s² (F.8.12):
+/// The applied acceleration of the far model, m/s²: (F.8.10–12) with the far approximation
+/// A ≈ ω²(1 − 3z/b) of (F.8.17):
 /// f = (−ω² x, 2ω ż, 3ω² z − 2ω ẏ): tidal gravity plus the frame term, centrifugal and
 /// Coriolis accelerations, to first order in r1/b.
 #[inline]

@@ -87,26 +87,23 @@ fn nonlinear_period() -> Result<Figure> {
 }
 
 /// All the bands of instability resolved up to 89.999°: a coarse scan, then a fine one
-/// near 90° where they crowd together.
+/// near 90° where they crowd together. The scans meet at 89.4°, where the libration is
+/// stable, so that no band straddles the seam (a scan only reports bands it sees open and
+/// close).
 pub(crate) fn bands() -> Result<Vec<Band>> {
     let o = options(1e-11);
-    let mut bands = instability_bands(
-        &far(),
-        0.5f64.to_radians(),
-        89.0f64.to_radians(),
-        355,
-        1e-5f64.to_radians(),
-        &o,
-    )?;
-    bands.extend(instability_bands(
-        &far(),
-        89.0f64.to_radians(),
-        89.999f64.to_radians(),
-        1000,
-        1e-6f64.to_radians(),
-        &o,
-    )?);
+    let seam = 89.4f64.to_radians();
+    assert!(!monodromy(&far(), seam, &o)?.is_unstable(), "the seam between the scans must be stable");
+    let mut bands = instability_bands(&far(), 0.5f64.to_radians(), seam, 356, 1e-5f64.to_radians(), &o)?;
+    bands.extend(instability_bands(&far(), seam, 89.999f64.to_radians(), 1000, 1e-6f64.to_radians(), &o)?);
     Ok(bands)
+}
+
+/// A band's edges in degrees, with enough decimals to tell them apart.
+fn band_text(band: &Band) -> String {
+    let (a, b) = (band.from.to_degrees(), band.to.to_degrees());
+    let decimals = if b - a > 0.05 { 2 } else { 4 };
+    format!("{a:.decimals$}°–{b:.decimals$}°")
 }
 
 /// B.2.1 and B.2.2: the trace of the monodromy matrix, and growth confirmed by simulation.
@@ -128,10 +125,7 @@ fn stability() -> Result<Vec<Figure>> {
         }
     }
     p.lines.push(Line::new(scan.clone(), BLUE).label("trace of the monodromy matrix"));
-    let list: Vec<String> = bands
-        .iter()
-        .map(|b| format!("{:.2}°–{:.2}°", b.from.to_degrees(), b.to.to_degrees()))
-        .collect();
+    let list: Vec<String> = bands.iter().map(band_text).collect();
     let first = bands[0];
     let description = format!(
         "The trace of the monodromy matrix of out-of-plane perturbations against in-plane amplitude: inside the strip between −2 and 2 up to {:.2}°, then outside it in bands that crowd toward 90°.",
@@ -411,23 +405,27 @@ fn sections() -> Result<Figure> {
         panels.push(p);
     }
     let regular = lyapunov_exponent(&far(), &section_start(&far(), -100.0, 2.0, 0.0)?, 1000.0, &o)?;
+    let layer = lyapunov_exponent(&far(), &section_start(&far(), -40.0, 1e-3, 0.0)?, 1000.0, &o)?;
     let chaotic = lyapunov_exponent(
         &far(),
         &section_start(&far(), -20.0, 0.02 * (260.0f64 / 4.0).sqrt(), 0.0)?,
         1000.0,
         &o,
     )?;
-    let description = "Poincaré sections of the far model at Jacobi integrals −100, −40, −20 and −10 J/kg: the crossings of y = 0 with ẏ > 0, as points (x, ẋ) of seven orbits each; closed curves at −100 and −40, a scattered sea around the origin at −20 and −10.".to_string();
+    let description = "Poincaré sections of the far model at Jacobi integrals −100, −40, −20 and −10 J/kg: the crossings of y = 0 with ẏ > 0, as points (x, ẋ) of seven orbits each; closed curves at −100, closed curves and a thin layer at −40, a scattered sea around the origin at −20 and −10.".to_string();
     Ok(figure(
         "B.5.1",
         description.clone(),
         format!(
             "Do the orbits close? Each panel shows where seven orbits with the same Jacobi integral $J$ cross the plane $y = 0$ going toward $+y$, as points $(x, \\dot x)$, \
-             220 crossings each (ω = 1 s⁻¹, r1 = 10 m). At $J = -100$ and $-40$ J/kg every orbit traces a closed curve: it lies on a torus, quasi-periodic, never closing \
-             but never wandering either (its finite-time Lyapunov exponent over 1000 s is {regular:.4} s⁻¹). At $J = -20$ and $-10$ J/kg — the levels of in-plane \
+             220 crossings each (ω = 1 s⁻¹, r1 = 10 m). At $J = -100$ J/kg every orbit traces a closed curve: it lies on a torus, quasi-periodic, never closing \
+             but never wandering either (its finite-time Lyapunov exponent over 1000 s is {regular:.4} s⁻¹). At $-40$ J/kg, the level of a {a40:.1}° in-plane libration \
+             just inside the first unstable band, the curves survive except for a thin chaotic layer round the unstable in-plane orbit at the origin (an orbit started \
+             1 mm from it has an exponent of {layer:.3} s⁻¹). At $J = -20$ and $-10$ J/kg — the levels of in-plane \
              librations of {a20:.1}° and {a10:.1}° (at rest with $x = 0$, $J = -\\tfrac32\\omega^2 r_1^2\\cos^2\\theta_0$), inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
              exponent of {chaotic:.3} s⁻¹ for the orbit started at $x = 0.02\\,x_{{\\max}}$ at $J = -20$.",
             a20 = amplitude_of(-20.0),
+            a40 = amplitude_of(-40.0),
             a10 = amplitude_of(-10.0)
         ),
         plot::render_grid(
@@ -556,7 +554,7 @@ fn first_principles() -> Result<Figure> {
         rows.extend(series.iter().map(|p| vec![which as f64, p.0, p.1]));
     }
     let description = format!(
-        "Angle errors in time for a {length:.0} km tether (two equal masses, {arm:.0} km each side) librating by 0.2 rad in a {altitude:.0} km orbit: the seed's m1-only model drifts to {:.1} mrad in three orbits, the far and consistent models stay within {:.0} and {:.0} µrad.",
+        "Angle errors in time for a {length:.0} km tether (two equal masses, {arm:.0} km each side) librating by 0.2 rad in a {altitude:.0} km orbit: the seed's m1-only model drifts to {:.1} mrad in three orbits, the far and consistent models peak at {:.1} and {:.1} µrad.",
         1e3 * peaks[2],
         1e6 * peaks[0],
         1e6 * peaks[1],
@@ -571,7 +569,7 @@ fn first_principles() -> Result<Figure> {
             "Validation from first principles, for a real tether: two equal masses {length:.0} km apart ($r_1/b$ = {epsilon:.2e}) in a {altitude:.0} km orbit, librating by 0.2 rad. Both masses \
              are integrated in the inertial frame under inverse-square gravity with a rigid stick, and the angle is read in the orbital frame of their centre of mass. The \
              differences from the rotating-frame models over three orbits: the appendix's m1-only equations (top) drift by up to {seed:.1} mrad; the far and the consistent \
-             exact models (bottom) stay within {far:.0} and {exact:.0} µrad, the residue of the centre of mass's slightly non-circular orbit.",
+             exact models (bottom) peak at {far:.1} and {exact:.1} µrad, the residue of the centre of mass's slightly non-circular orbit.",
             seed = 1e3 * peaks[2],
             far = 1e6 * peaks[0],
             exact = 1e6 * peaks[1],
