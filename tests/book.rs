@@ -24,6 +24,16 @@ fn chapters() -> Vec<(String, String)> {
         .collect()
 }
 
+/// The text with its `{{#include figures/…}}` fragments expanded (they carry the figures' anchors).
+fn expanded(text: &str) -> String {
+    let mut out = text.to_string();
+    for (i, _) in text.match_indices("{{#include figures/") {
+        let name = text[i + 11..].split("}}").next().unwrap_or_default();
+        out.push_str(&std::fs::read_to_string(book().join(name)).unwrap_or_default());
+    }
+    out
+}
+
 /// The text with fenced code blocks removed.
 fn prose(text: &str) -> String {
     let mut out = String::new();
@@ -89,7 +99,7 @@ fn every_labelled_equation_has_an_anchor() {
 fn every_link_between_chapters_lands_on_an_anchor() {
     let chapters = chapters();
     let anchors: Vec<(String, BTreeSet<String>)> =
-        chapters.iter().map(|(f, t)| (f.clone(), attribute_values(t, "id"))).collect();
+        chapters.iter().map(|(f, t)| (f.clone(), attribute_values(&expanded(t), "id"))).collect();
     let mut broken = vec![];
     for (file, text) in &chapters {
         for (i, _) in prose(text).match_indices("](") {
