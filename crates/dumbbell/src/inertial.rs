@@ -13,6 +13,11 @@
 //!
 //! with s = |d| the stick length and m_red = m1 m2/M; the constraint |d| = s fixes the
 //! tension T = m_red [|ḋ|² + d·(g(X1) − g(X2))]/s.
+//!
+//! g(X1) − g(X2) is formed by plain subtraction, on purpose: nothing here leans on the
+//! rotating-frame algebra. It loses about log₁₀(b/r1) digits — three for a 20 km tether in low
+//! orbit, which leaves far more than the comparison needs, and six for a 10 m stick, where the
+//! rotating-frame models are the better tool anyway.
 
 use crate::error::{Result, finite};
 use crate::geometry::CartesianState;
