@@ -3,7 +3,8 @@
 //! Earth–centre of mass–mass with their laws of cosines and sines.
 //!
 //! Frame S has its origin at the centre of mass and turns with the orbit: x̂ is the orbit
-//! normal, ŷ points along the orbit, ẑ points radially outward, away from the Earth.
+//! normal, ẑ points radially outward, away from the Earth, and ŷ = ẑ × x̂ lies along the
+//! track — opposite to the motion of the centre of mass, whose velocity is ω × b = −ωb ŷ.
 
 use crate::error::{Error, Result, finite, positive};
 use crate::model::{Dumbbell, Orbit};

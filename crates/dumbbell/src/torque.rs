@@ -141,8 +141,8 @@ impl FrameMotion {
 // ANCHOR: fictitious_torque_on_particle
 /// The fictitious torque about the origin on one particle of mass m at r with velocity v in
 /// the frame, N m (F.4.2):
-/// −m r × [A + ω × (ω × r) + 2 ω × v + ω̇ × r] + V × (m v + ω × m r),
-/// with A and V the acceleration and velocity of the frame's origin. The brackets hold the
+/// −m r × [A_S + ω × (ω × r) + 2 ω × v + ω̇ × r] + V_S × (m v + ω × m r),
+/// with A_S and V_S the acceleration and velocity of the frame's origin. The brackets hold the
 /// frame, centrifugal, Coriolis and Euler accelerations.
 pub fn fictitious_torque_on_particle(
     frame: &FrameMotion,
@@ -162,7 +162,7 @@ pub fn fictitious_torque_on_particle(
 
 // ANCHOR: fictitious_torque_general
 /// The fictitious torque on the dumbbell, N m: (F.4.2) summed over both masses (F.4.3–5).
-/// The terms in A and V cancel between the masses because m2 r2 = −m1 r1 and
+/// The terms in A_S and V_S cancel between the masses because m2 r2 = −m1 r1 and
 /// m2 v2 = −m1 v1, whatever the frame's motion.
 pub fn fictitious_torque_general(
     dumbbell: &Dumbbell,

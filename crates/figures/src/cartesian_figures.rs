@@ -123,7 +123,7 @@ fn in_plane_traces() -> Result<Vec<Figure>, dumbbell::Error> {
             alt: description.clone(),
             caption: format!(
                 "In-plane libration, $x(0) = 0$, $y(0) = 1$ m, released at rest, integrated to {words} the exact period \
-                 $T = 4K(0.1)/\\sqrt{{3}}\\,\\omega = {period:.4}$ s, i.e. to $t = {t_end:.4}$ s. Seen from above, m1 swings along \
+                 $4K(0.1)/(\\sqrt{{3}}\\,\\omega) = {period:.4}$ s, i.e. to $t = {t_end:.4}$ s. Seen from above, m1 swings along \
                  the $y$ axis only: it ends at $y = {y}$ m, and {x_text}: the Cartesian form passes straight through the vertical, where the spherical form needs its push φ̇(0) = 0.01 rad/s.",
                 y = minus(end.position.y, 6),
             ),
@@ -202,7 +202,7 @@ fn out_of_plane_traces() -> Result<Vec<Figure>, dumbbell::Error> {
         caption: format!(
             "The same motion integrated to $t$ = 3.14, 4.1, 8.2, 15.9, 21 and 41.6 s (grey dot: start; vermillion: the end of each run). \
              Every panel has $x \\in [-1.15, 1.15]$ m and $y \\in [-{band}, {band}]$ m, so $y$ is stretched {stretch:.0}-fold. The trace never closes but stays \
-             inside a narrow band: the largest $|y|$ up to 41.6 s is {band_max:.4} m, reached at t = {band_t:.2} s. The band is answered in *Beyond the appendix*.",
+             inside a narrow band: the largest $|y|$ up to 41.6 s is {band_max:.4} m, reached at t = {band_t:.2} s. Its width is derived in *Beyond the appendix* (“The out-of-plane band”).",
             stretch = panels[0].y_stretch()
         ),
         svg: plot::render_grid(
@@ -529,7 +529,8 @@ fn kick_tension(samples: &[Sample], kick: f64, number: &str) -> Figure {
             .width(1.5)
             .label("stick tension T = m1 r1 λ"),
     );
-    p.guides.push(Guide::Horizontal(static_t, format!("static 3 m1 ω² r1 = {static_t:.0} N")));
+    // The static value as a labelled dashed line, so its label sits in the legend, not on the data.
+    p.lines.push(Line::new(vec![(0.0, static_t), (64.0, static_t)], GREY).width(1.5).dashed().label(format!("static 3 m1 ω² r1 = {static_t:.0} N")));
     let description = format!(
         "The stick tension for the north-pole kick of {kick} m/s over 64 s: it varies between {t_min:.2} and {t_max:.2} N about a mean of {mean:.2} N, beside the static {static_t:.0} N."
     );

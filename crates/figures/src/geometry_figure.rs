@@ -97,7 +97,7 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
     // The axes of S at the centre of mass.
     for (axis, name, tip) in [
         (Vector3::new(1.0, 0.0, 0.0), "x (orbit normal)", Anchor::Right),
-        (Vector3::new(0.0, 1.0, 0.0), "y (along the orbit)", Anchor::Left),
+        (Vector3::new(0.0, 1.0, 0.0), "y (along the track)", Anchor::Left),
         (Vector3::new(0.0, 0.0, 1.0), "z (away from the Earth)", Anchor::Above),
     ] {
         let end = project(1.75 * axis);
@@ -153,6 +153,34 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
         Anchor::Centre,
     );
 
+    // β1 and β2: at each mass, the angle between the stick (toward C) and the line to the
+    // Earth's centre, the angles of the laws of sines (F.1.6–7), drawn in the projection.
+    for (mass, name) in [(r1, "β₁"), (r2, "β₂")] {
+        let at = project(mass);
+        let toward = |target: Vector3<f64>| {
+            let p = project(target);
+            let (dx, dy) = (p.0 - at.0, p.1 - at.1);
+            let n = dx.hypot(dy);
+            (dx / n, dy / n)
+        };
+        let (a, b) = (toward(origin), toward(earth));
+        let (start, end) = (a.1.atan2(a.0), b.1.atan2(b.0));
+        let mut sweep = end - start;
+        if sweep > std::f64::consts::PI {
+            sweep -= std::f64::consts::TAU;
+        } else if sweep < -std::f64::consts::PI {
+            sweep += std::f64::consts::TAU;
+        }
+        let radius = 30.0;
+        let arc_points: Vec<(f64, f64)> = (0..=24).map(|i| {
+            let t = start + sweep * i as f64 / 24.0;
+            (at.0 + radius * t.cos(), at.1 + radius * t.sin())
+        }).collect();
+        s.path(arc_points, PURPLE, 1.4, false);
+        let mid = start + 0.5 * sweep;
+        s.symbol((at.0 + 1.5 * radius * mid.cos(), at.1 + 1.5 * radius * mid.sin()), name, PURPLE, Anchor::Centre);
+    }
+
     s.label((20.0, 24.0), "Frame S′: inertial, at the Earth's centre.  Frame S: at the centre of mass, turning with the orbit.", 13.0, Anchor::Left);
     s.label(
         (20.0, 44.0),
@@ -168,8 +196,8 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
         alt: description.into(),
         caption: format!(
             "The dumbbell satellite at $t = 0$, when the axes of S and S′ coincide. The orbit lies in the page; $\\xhat$ (and $\\boldsymbol\\omega = \\omega\\xhat$) point out of it, \
-                  $\\yhat$ along the orbit and $\\zhat$ away from the Earth, so $\\bvec = b\\,\\zhat$. Mass $m_1$ sits at spherical coordinates $(r_1, \\theta, \\phi)$ in S; the centre-of-mass \
-                  condition puts $m_2$ at $\\rvec_2 = -(m_1/m_2)\\,\\rvec_1$. The vectors from the Earth's centre are $\\rvec_1' = \\bvec + \\rvec_1$ and $\\rvec_2' = \\bvec + \\rvec_2$. \
+                  $\\zhat$ away from the Earth and $\\yhat = \\zhat\\times\\xhat$ along the track, so $\\bvec = b\\,\\zhat$ and the centre of mass moves along $-\\yhat$. Mass $m_1$ sits at spherical coordinates $(r_1, \\theta, \\phi)$ in S; the centre-of-mass \
+                  condition puts $m_2$ at $\\rvec_2 = -(m_1/m_2)\\,\\rvec_1$. The vectors from the Earth's centre are $\\rvec_1' = \\bvec + \\rvec_1$ and $\\rvec_2' = \\bvec + \\rvec_2$; β₁ and β₂ are the angles at the masses between the stick and the lines to the Earth's centre, used by the law of sines (F.1.6–7). \
                   Drawn with $m_1/m_2 = {ratio}$, θ = {theta_deg:.0}°, φ = {phi_deg:.0}°, and $b$ only {times:.1} times $r_1$.",
             ratio = d.mass_ratio(),
             theta_deg = theta.to_degrees(),

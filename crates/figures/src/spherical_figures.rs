@@ -84,7 +84,10 @@ fn libration_figures(
     // θ stays positive: the stick passes near the pole twice a period and θ peaks each time,
     // so the period ends at the second maximum after the start.
     let measured = maxima[1];
-    let closest = samples.iter().map(|s| s.attitude.theta()).fold(f64::INFINITY, f64::min);
+    // The closest approach to the pole, at the minima of θ (θ̇ rising through zero).
+    let minima = spherical_crossings(&unit_orbit(), &start, 12.0, |a| a.theta_dot(), Direction::Rising, None, &options())?;
+    let closest = minima.iter().map(|s| s.attitude.theta()).fold(f64::INFINITY, f64::min);
+    let closest_mrad = 1e3 * closest;
     let start_text = format!(
         "θ(0) = {}, φ(0) = {}, θ̇(0) = {}, φ̇(0) = {}",
         start.theta(),
@@ -95,14 +98,14 @@ fn libration_figures(
 
     let whole = theta_phi_plot(&samples, (0.0, 12.0));
     let description = format!(
-        "{name}: 40θ and φ mod 2π against time for 12 s from {start_text}; θ stays between {closest:.3} and 0.2 rad and peaks every half period, while φ jumps by about π each time the stick passes near the vertical."
+        "{name}: 40θ and φ mod 2π against time for 12 s from {start_text}; θ stays between {closest_mrad:.2} mrad and 0.2 rad and peaks every half period, while φ jumps by about π each time the stick passes near the vertical."
     );
     let whole_figure = Figure {
         id: file_id(&format!("{number}a")),
         number: format!("{number}a"),
         alt: description.clone(),
         caption: format!(
-            "{name} in the spherical form (F.5.7), ω = 1 s⁻¹, from {start_text}: $40\\,\\theta$ (vermillion) and $\\phi$ mod $2\\pi$ (black) against time. The solver keeps $\\theta > 0$: each time the stick passes close to the vertical (here within {closest:.3} rad), θ touches bottom and φ jumps by about π instead of θ changing sign."
+            "{name} in the spherical form (F.5.7), ω = 1 s⁻¹, from {start_text}: $40\\,\\theta$ (vermillion) and $\\phi$ mod $2\\pi$ (black) against time. The solver keeps $\\theta > 0$: each time the stick passes close to the vertical (here within {closest_mrad:.2} mrad), θ touches bottom and φ jumps by about π instead of θ changing sign."
         ),
         svg: plot::render(
             &whole,
@@ -171,7 +174,7 @@ fn four_curves() -> Result<Figure, dumbbell::Error> {
         number: "F.7.9".into(),
         alt: description.clone(),
         caption: format!(
-            "Out-of-plane libration, θ(0) = 0.2, φ(0) = 0, at rest: $10\\,\\theta$, $\\phi$, $10\\,\\dot\\theta$ and $\\dot\\phi$. Each time θ comes near zero the azimuth swings round by about π in a short burst — $|\\dot\\phi|$ reaches {fastest:.1} rad/s (the plot clips it at 8) — and $\\dot\\theta$ reverses: in spherical coordinates a straight swing through the vertical is a bounce off it."
+            "Out-of-plane libration, θ(0) = 0.2, φ(0) = 0, at rest: $10\\,\\theta$, $\\phi$, $10\\,\\dot\\theta$ and $\\dot\\phi$. Each time θ comes near zero the azimuth swings round by about π in a short burst — $|\\dot\\phi|$ reaches {fastest:.1} rad/s, far off the plot's scale — and $\\dot\\theta$ reverses: in spherical coordinates a straight swing through the vertical is a bounce off it."
         ),
         svg: plot::render(
             &p,
@@ -271,7 +274,7 @@ fn general_case() -> Result<Vec<Figure>, dumbbell::Error> {
         number: "F.7.12".into(),
         alt: description.clone(),
         caption: format!(
-            "The same motion as an orbit in angle space: θ against φ mod 2π over 20 s. The path criss-crosses the band {theta_min:.3} ≤ θ ≤ {theta_max:.3} rad, sweeping forward and back in φ, without closing on itself; the near-vertical strokes are the quick swings of φ when θ passes close to zero."
+            "The same motion as an orbit in angle space: θ against φ mod 2π over 20 s. The path criss-crosses the band {theta_min:.3} ≤ θ ≤ {theta_max:.3} rad, sweeping forward and back in φ, without closing on itself; the long, nearly flat strokes just above θ = 0 are the quick swings of φ as the stick passes close to the vertical, and the steep strokes are where φ stands almost still while θ changes (as when φ turns back)."
         ),
         svg: plot::render(&q, "Figure F.7.12: the general case in the θ–φ plane", &description),
         csv: angles_csv(&samples),
@@ -291,7 +294,7 @@ pub fn all() -> Result<Vec<Figure>, dumbbell::Error> {
         2.0 * PI / in_plane_libration_rate(&orbit),
         "2π/(√3 ω)",
         &format!(
-            "θ0 = 0.2 rad is not infinitesimally small, and the pendulum formula $4K(\\sin\\theta_0)/\\sqrt3\\,\\omega$ for an exactly planar swing gives {pendulum:.4} s; the small push φ̇(0) = 0.01 rad/s shifts the return by only {push_shift:.1e} s."
+            "θ0 = 0.2 rad is not infinitesimally small, and the pendulum formula $4K(\\sin\\theta_0)/(\\sqrt3\\,\\omega)$ for an exactly planar swing gives {pendulum:.4} s; the small push φ̇(0) = 0.01 rad/s shifts the return by only {push_shift:.1e} s."
         ),
     )?;
     figures.extend(libration_figures(
