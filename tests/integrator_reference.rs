@@ -40,10 +40,15 @@ fn both_spend_about_the_same_work() {
     for tol in [1e-6, 1e-9, 1e-12] {
         let start = cartesian_north_pole_kick(10.0).unwrap();
         let (_, theirs) = reference_dop853::final_state(far(), &start, 64.0, tol);
-        let ours = simulate(&far(), &start, &[0.0, 64.0], &Options::with_tolerance(tol).unwrap().projected(false))
-            .unwrap()
-            .stats
-            .evaluations;
+        let ours = simulate(
+            &far(),
+            &start,
+            &[0.0, 64.0],
+            &Options::with_tolerance(tol).unwrap().projected(false),
+        )
+        .unwrap()
+        .stats
+        .evaluations;
         let ratio = ours as f64 / theirs as f64;
         assert!((ratio - 1.0).abs() < 0.03, "tol {tol}: {ours} vs {theirs}");
     }
