@@ -25,8 +25,8 @@ fn in_plane_amplitude(theta0: f64) -> Result<f64> {
 }
 
 // ANCHOR: in_plane_rate_squared
-/// ϑ̇² (s⁻²) at angle ϑ of an in-plane libration released from rest at ϑ0:
-/// 3ω² (cos²ϑ − cos²ϑ0), the energy integral of ϑ̈ = −3ω² sin ϑ cos ϑ.
+/// ϑ̇² (s⁻²) at the signed in-plane angle ϑ (`theta`) of a libration released from rest at
+/// ϑ0 (`theta0`): 3ω² (cos²ϑ − cos²ϑ0), the energy integral of ϑ̈ = −3ω² sin ϑ cos ϑ.
 pub fn in_plane_rate_squared(orbit: &Orbit, theta0: f64, theta: f64) -> f64 {
     3.0 * orbit.rate().powi(2) * (theta.cos().powi(2) - theta0.cos().powi(2))
 }

@@ -55,8 +55,8 @@ fn nonlinear_period() -> Result<Figure> {
     let degrees: [f64; 9] = [5.0, 15.0, 30.0, 45.0, 60.0, 70.0, 80.0, 85.0, 88.0];
     let mut worst: f64 = 0.0;
     let mut rows = vec![];
-    let mut p = Plot::new((0.0, 90.0), (0.9, 3.6), "amplitude θ0 [°]", "period / (2π/√3 ω)");
-    p.lines.push(Line::new(curve, BLUE).label("4K(sin θ0)/(√3 ω), exact"));
+    let mut p = Plot::new((0.0, 90.0), (0.9, 3.6), "amplitude ϑ0 [°]", "period / (2π/√3 ω)");
+    p.lines.push(Line::new(curve, BLUE).label("4K(sin ϑ0)/(√3 ω), exact"));
     for deg in degrees {
         let measured = in_plane_period_measured(&far(), deg.to_radians(), &options(1e-12))?;
         let exact = in_plane_period(&orbit, deg.to_radians())?;
@@ -74,8 +74,8 @@ fn nonlinear_period() -> Result<Figure> {
         "B.1.1",
         description.clone(),
         format!(
-            "The period of in-plane libration against its amplitude θ0, in units of the small-amplitude period $2\\pi/\\sqrt3\\,\\omega$ (F.5.10). Curve: the exact \
-             pendulum period $4K(\\sin\\theta_0)/\\sqrt3\\,\\omega$; dots: periods measured on the numerical solution of the Cartesian equations by locating successive \
+            "The period of in-plane libration against its amplitude ϑ0, in units of the small-amplitude period $2\\pi/\\sqrt3\\,\\omega$ (F.5.10). Curve: the exact \
+             pendulum period $4K(\\sin\\vartheta_0)/\\sqrt3\\,\\omega$; dots: periods measured on the numerical solution of the Cartesian equations by locating successive \
              crossings of $y = 0$ (the nine agree with the curve to {worst:.0e}). The period is {p60:.3} times the linear one at 60°, {p85:.3} times at 85°, and grows \
              without bound as the release approaches the horizontal.",
             p60 = at(60.0),
@@ -116,7 +116,7 @@ fn stability() -> Result<Vec<Figure>> {
         })
         .collect::<Result<_>>()?;
     let bands = bands()?;
-    let mut p = Plot::new((0.0, 90.0), (-3.2, 3.2), "in-plane amplitude θ0 [°]", "tr M");
+    let mut p = Plot::new((0.0, 90.0), (-3.2, 3.2), "in-plane amplitude ϑ0 [°]", "tr M");
     p.guides.push(Guide::Horizontal(2.0, "tr M = 2".into()));
     p.guides.push(Guide::Horizontal(-2.0, "tr M = −2".into()));
     for band in bands.iter().take(3) {
@@ -135,10 +135,10 @@ fn stability() -> Result<Vec<Figure>> {
         "B.2.1",
         description.clone(),
         format!(
-            "Stability of in-plane libration against out-of-plane perturbations. The trace of the monodromy matrix $M$ over one libration period, against the amplitude θ0; \
+            "Stability of in-plane libration against out-of-plane perturbations. The trace of the monodromy matrix $M$ over one libration period, against the amplitude ϑ0; \
              the libration is stable where $|\\mathrm{{tr}}\\,M| < 2$ and unstable outside the dashed lines $\\pm 2$. It is stable at every amplitude up to {from:.2}°; the unstable \
              bands resolved up to 89.999° are {list} (edges by bisection to 1e-5°; the first three are marked). In the first band out-of-plane perturbations grow by up to \
-             {peak:.2}× per period (at {peak_at:.2}°).",
+             {peak:.3}× per period (at {peak_at:.2}°).",
             from = first.from.to_degrees(),
             list = list.join(", "),
             peak = first.peak_growth,
@@ -182,7 +182,7 @@ fn stability() -> Result<Vec<Figure>> {
             .collect();
         let growth = monodromy(&far(), theta0, &o)?.growth_per_period();
         let measured = 10f64.powf((peaks[9].1 - peaks[1].1) / 8.0);
-        q.lines.push(Line::new(peaks.clone(), color).label(format!("θ0 = {deg:.2}°, {name}")));
+        q.lines.push(Line::new(peaks.clone(), color).label(format!("ϑ0 = {deg:.2}°, {name}")));
         if growth > 1.0 {
             let prediction = vec![(1.5, peaks[1].1), (9.5, peaks[1].1 + 8.0 * growth.log10())];
             q.lines.push(Line::new(prediction, GREY).dashed().label("Floquet prediction"));
@@ -228,7 +228,7 @@ fn slack() -> Result<Figure> {
     let mut p = Plot::new(
         (0.0, 90.0),
         (-0.3, 1.05),
-        "in-plane amplitude θ0 [°]",
+        "in-plane amplitude ϑ0 [°]",
         "smallest T / (3 m1 ω² r1)",
     );
     p.lines.push(Line::new(curve, BLUE).label("closed form"));
@@ -255,9 +255,9 @@ fn slack() -> Result<Figure> {
         "B.3.1",
         description.clone(),
         format!(
-            "When does a tether go slack? The smallest tension over one in-plane libration, in units of the static value $3m_1\\omega^2 r_1$, against the amplitude θ0. \
+            "When does a tether go slack? The smallest tension over one in-plane libration, in units of the static value $3m_1\\omega^2 r_1$, against the amplitude ϑ0. \
              Curve: the closed form; dots: the smallest of 4001 samples of $m_1 r_1\\lambda$ over a numerically integrated period (within {worst:.1e} of the curve). \
-             Above θ0 = arcsin(√3/6) = {vertex:.2}° the minimum is $m_1 r_1\\omega^2(3\\cos^2\\theta_0 - \\tfrac12)$, which vanishes at $\\theta_0 = \\arccos(1/\\sqrt6) = {threshold:.3}°$: \
+             Above ϑ0 = arcsin(√3/6) = {vertex:.2}° the minimum is $m_1 r_1\\omega^2(3\\cos^2\\vartheta_0 - \\tfrac12)$, which vanishes at $\\vartheta_0 = \\arccos(1/\\sqrt6) = {threshold:.3}°$: \
              beyond it a tether goes slack during every swing, while a rigid stick would be pushed.",
             vertex = (3f64.sqrt() / 6.0).asin().to_degrees()
         ),
@@ -422,7 +422,7 @@ fn sections() -> Result<Figure> {
              but never wandering either (its finite-time Lyapunov exponent over 1000 s is {regular:.4} s⁻¹). At $-40$ J/kg, the level of a {a40:.1}° in-plane libration \
              just inside the first unstable band, the curves survive except for a thin chaotic layer round the unstable in-plane orbit at the origin (an orbit started \
              1 mm from it has an exponent of {layer:.3} s⁻¹). At $J = -20$ and $-10$ J/kg — the levels of in-plane \
-             librations of {a20:.1}° and {a10:.1}° (at rest with $x = 0$, $J = -\\tfrac32\\omega^2 r_1^2\\cos^2\\theta_0$), inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
+             librations of {a20:.1}° and {a10:.1}° (at rest with $x = 0$, $J = -\\tfrac32\\omega^2 r_1^2\\cos^2\\vartheta_0$), inside the first unstable band of Figure B.2.1 — orbits near $x = 0$ scatter over an area: chaos, with a Lyapunov \
              exponent of {chaotic:.3} s⁻¹ for the orbit started at $x = 0.02\\,x_{{\\max}}$ at $J = -20$.",
             a20 = amplitude_of(-20.0),
             a40 = amplitude_of(-40.0),
@@ -515,11 +515,12 @@ fn far_approximation() -> Result<Figure> {
         description.clone(),
         format!(
             "How good is the far approximation? The largest difference in the in-plane angle over three orbits between each rotating-frame model and the first-principles \
-             simulation of Chapter 7 of this part, for a 0.2 rad libration in a {altitude:.0} km orbit, against $r_1/b$ (solid: equal masses; dashed: $m_2 = 3m_1$). Slopes from \
+             simulation of “Validation from first principles”, for a 0.2 rad libration in a {altitude:.0} km orbit ($b$ = {b_km:.0} km), against $r_1/b$ (solid: equal masses; dashed: $m_2 = 3m_1$). Slopes from \
              $r_1/b = 10^{{-3}}$ to $10^{{-2}}$: {}. So the far model errs at second order for equal masses but first order otherwise; the consistent exact model at second \
              order always (what remains is the centre of mass's own orbit, assumed circular); the appendix's m1-only equations at first order always.",
             slopes.join(", "),
-            altitude = comparison_altitude()
+            altitude = comparison_altitude(),
+            b_km = COMPARISON_RADIUS / 1e3
         ),
         plot::render(&p, "Figure B.6.1: model errors against r1/b", &description),
         csv(
@@ -566,7 +567,7 @@ fn first_principles() -> Result<Figure> {
         "B.7.1",
         description.clone(),
         format!(
-            "Validation from first principles, for a real tether: two equal masses {length:.0} km apart ($r_1/b$ = {epsilon:.2e}) in a {altitude:.0} km orbit, librating by 0.2 rad. Both masses \
+            "Validation from first principles, for a real tether: two equal masses {length:.0} km apart ($r_1/b$ = {epsilon:.2e}) in a {altitude:.0} km orbit ($b$ = {b_km:.0} km), librating by 0.2 rad. Both masses \
              are integrated in the inertial frame under inverse-square gravity with a rigid stick, and the angle is read in the orbital frame of their centre of mass. The \
              differences from the rotating-frame models over three orbits: the appendix's m1-only equations (top) drift by up to {seed:.1} mrad; the far and the consistent \
              exact models (bottom) peak at {far:.1} and {exact:.1} µrad, the residue of the centre of mass's slightly non-circular orbit.",
@@ -574,7 +575,8 @@ fn first_principles() -> Result<Figure> {
             far = 1e6 * peaks[0],
             exact = 1e6 * peaks[1],
             length = 2.0 * r1 / 1e3,
-            altitude = comparison_altitude()
+            altitude = comparison_altitude(),
+            b_km = COMPARISON_RADIUS / 1e3
         ),
         plot::render_grid(
             &[top, bottom],
