@@ -11,13 +11,14 @@ use crate::error::{Error, Result, finite};
 use crate::model::{Dumbbell, Orbit};
 use std::f64::consts::FRAC_PI_2;
 
-fn in_plane_amplitude(theta0: f64) -> Result<f64> {
-    let theta0 = finite("θ0 (in-plane amplitude, rad)", theta0)?;
+/// θ0 if it is a valid libration amplitude for a release from rest, 0 < θ0 < π/2.
+pub(crate) fn in_plane_amplitude(theta0: f64) -> Result<f64> {
+    let theta0 = finite("θ0 (libration amplitude, rad)", theta0)?;
     if theta0 > 0.0 && theta0 < FRAC_PI_2 {
         Ok(theta0)
     } else {
         Err(Error::OutOfRange {
-            quantity: "θ0 (in-plane amplitude, rad)",
+            quantity: "θ0 (libration amplitude, rad)",
             value: theta0,
             valid: "0 < θ0 < π/2",
         })

@@ -2,25 +2,12 @@
 //! dense output: what the book compares with (F.5.10), (F.5.13) and the exact 4K/(√3 ω).
 
 use crate::cartesian::Model;
-use crate::error::{Error, Result, finite};
+use crate::error::{Error, Result};
 use crate::geometry::CartesianState;
 use crate::integrate::Direction;
+use crate::libration::in_plane_amplitude;
 use crate::simulate::{Options, crossings};
 use nalgebra::Vector3;
-use std::f64::consts::FRAC_PI_2;
-
-fn amplitude(theta0: f64) -> Result<f64> {
-    let theta0 = finite("θ0 (amplitude, rad)", theta0)?;
-    if theta0 > 0.0 && theta0 < FRAC_PI_2 {
-        Ok(theta0)
-    } else {
-        Err(Error::OutOfRange {
-            quantity: "θ0 (libration amplitude, rad)",
-            value: theta0,
-            valid: "0 < θ0 < π/2",
-        })
-    }
-}
 
 /// The time between the first two downward zero crossings of `coordinate` (0 = x, 1 = y)
 /// for a start at rest tilted by θ0 from the vertical toward that axis.
@@ -30,7 +17,7 @@ fn period_along<M: Model + ?Sized>(
     theta0: f64,
     options: &Options,
 ) -> Result<f64> {
-    let theta0 = amplitude(theta0)?;
+    let theta0 = in_plane_amplitude(theta0)?;
     let r1 = model.dumbbell().r1();
     let mut u = Vector3::new(0.0, 0.0, r1 * theta0.cos());
     u[axis] = r1 * theta0.sin();
