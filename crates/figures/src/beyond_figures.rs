@@ -93,9 +93,20 @@ fn nonlinear_period() -> Result<Figure> {
 pub(crate) fn bands() -> Result<Vec<Band>> {
     let o = options(1e-11);
     let seam = 89.4f64.to_radians();
-    assert!(!monodromy(&far(), seam, &o)?.is_unstable(), "the seam between the scans must be stable");
-    let mut bands = instability_bands(&far(), 0.5f64.to_radians(), seam, 356, 1e-5f64.to_radians(), &o)?;
-    bands.extend(instability_bands(&far(), seam, 89.999f64.to_radians(), 1000, 1e-6f64.to_radians(), &o)?);
+    assert!(
+        !monodromy(&far(), seam, &o)?.is_unstable(),
+        "the seam between the scans must be stable"
+    );
+    let mut bands =
+        instability_bands(&far(), 0.5f64.to_radians(), seam, 356, 1e-5f64.to_radians(), &o)?;
+    bands.extend(instability_bands(
+        &far(),
+        seam,
+        89.999f64.to_radians(),
+        1000,
+        1e-6f64.to_radians(),
+        &o,
+    )?);
     Ok(bands)
 }
 

@@ -530,7 +530,12 @@ fn kick_tension(samples: &[Sample], kick: f64, number: &str) -> Figure {
             .label("stick tension T = m1 r1 λ"),
     );
     // The static value as a labelled dashed line, so its label sits in the legend, not on the data.
-    p.lines.push(Line::new(vec![(0.0, static_t), (64.0, static_t)], GREY).width(1.5).dashed().label(format!("static 3 m1 ω² r1 = {static_t:.0} N")));
+    p.lines.push(
+        Line::new(vec![(0.0, static_t), (64.0, static_t)], GREY)
+            .width(1.5)
+            .dashed()
+            .label(format!("static 3 m1 ω² r1 = {static_t:.0} N")),
+    );
     let description = format!(
         "The stick tension for the north-pole kick of {kick} m/s over 64 s: it varies between {t_min:.2} and {t_max:.2} N about a mean of {mean:.2} N, beside the static {static_t:.0} N."
     );

@@ -172,13 +172,20 @@ pub fn figure() -> Result<Figure, dumbbell::Error> {
             sweep += std::f64::consts::TAU;
         }
         let radius = 30.0;
-        let arc_points: Vec<(f64, f64)> = (0..=24).map(|i| {
-            let t = start + sweep * i as f64 / 24.0;
-            (at.0 + radius * t.cos(), at.1 + radius * t.sin())
-        }).collect();
+        let arc_points: Vec<(f64, f64)> = (0..=24)
+            .map(|i| {
+                let t = start + sweep * i as f64 / 24.0;
+                (at.0 + radius * t.cos(), at.1 + radius * t.sin())
+            })
+            .collect();
         s.path(arc_points, PURPLE, 1.4, false);
         let mid = start + 0.5 * sweep;
-        s.symbol((at.0 + 1.5 * radius * mid.cos(), at.1 + 1.5 * radius * mid.sin()), name, PURPLE, Anchor::Centre);
+        s.symbol(
+            (at.0 + 1.5 * radius * mid.cos(), at.1 + 1.5 * radius * mid.sin()),
+            name,
+            PURPLE,
+            Anchor::Centre,
+        );
     }
 
     s.label((20.0, 24.0), "Frame S′: inertial, at the Earth's centre.  Frame S: at the centre of mass, turning with the orbit.", 13.0, Anchor::Left);

@@ -85,7 +85,15 @@ fn libration_figures(
     // so the period ends at the second maximum after the start.
     let measured = maxima[1];
     // The closest approach to the pole, at the minima of θ (θ̇ rising through zero).
-    let minima = spherical_crossings(&unit_orbit(), &start, 12.0, |a| a.theta_dot(), Direction::Rising, None, &options())?;
+    let minima = spherical_crossings(
+        &unit_orbit(),
+        &start,
+        12.0,
+        |a| a.theta_dot(),
+        Direction::Rising,
+        None,
+        &options(),
+    )?;
     let closest = minima.iter().map(|s| s.attitude.theta()).fold(f64::INFINITY, f64::min);
     let closest_mrad = 1e3 * closest;
     let start_text = format!(
