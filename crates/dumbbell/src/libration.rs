@@ -7,8 +7,12 @@
 //! ϑ̇² = 3ω² (cos²ϑ − cos²ϑ0), and the multiplier of (F.8.12) becomes
 //! λ = ϑ̇² − 2ω ϑ̇ + 3ω² cos²ϑ (from (F.6.26) at φ = π/2).
 
+use crate::cartesian::Model;
 use crate::error::{Error, Result, finite};
+use crate::geometry::CartesianState;
+use crate::integrate::Direction;
 use crate::model::{Dumbbell, Orbit};
+use crate::simulate::{Options, crossings};
 use std::f64::consts::FRAC_PI_2;
 
 /// θ0 if it is a valid libration amplitude for a release from rest, 0 < θ0 < π/2.
@@ -83,3 +87,20 @@ pub fn out_of_plane_band(r1: f64, a: f64) -> f64 {
     (8.0 / (13.0 * 3f64.sqrt()) + 2.0 / 13.0) * a * a / r1
 }
 // ANCHOR_END: out_of_plane_band
+
+// ANCHOR: out_of_plane_band_measured
+/// The band the out-of-plane libration fills, measured, m: released from rest at x = a,
+/// y = 0 on the upper hemisphere, the largest |y| over [0, t_end] (s), found at the zeros
+/// of ẏ on the dense output.
+pub fn out_of_plane_band_measured<M: Model + ?Sized>(
+    model: &M,
+    a: f64,
+    t_end: f64,
+    options: &Options,
+) -> Result<f64> {
+    let start = CartesianState::upper_hemisphere(a, 0.0, 0.0, 0.0, model.dumbbell().r1())?;
+    let turns =
+        crossings(model, &start, t_end, |s| s.velocity.y, Direction::Either, None, options)?;
+    Ok(turns.iter().map(|s| s.position.y.abs()).fold(0.0, f64::max))
+}
+// ANCHOR_END: out_of_plane_band_measured

@@ -7,14 +7,14 @@ use common::{log_log_slope, rel};
 use dumbbell::elliptic::in_plane_period;
 use dumbbell::floquet::{instability_bands, monodromy};
 use dumbbell::inertial::simulate_inertial;
-use dumbbell::integrate::Direction;
 use dumbbell::libration::{
-    in_plane_minimum_tension, out_of_plane_band, out_of_plane_deviation, slack_amplitude,
+    in_plane_minimum_tension, out_of_plane_band, out_of_plane_band_measured,
+    out_of_plane_deviation, slack_amplitude,
 };
 use dumbbell::model::EARTH_MASS;
 use dumbbell::poincare::{lyapunov_exponent, poincare_section, section_start};
 use dumbbell::scenarios::{seed_dumbbell, unit_orbit};
-use dumbbell::simulate::{Options, crossings, simulate};
+use dumbbell::simulate::{Options, simulate};
 use dumbbell::{
     CartesianState, Dumbbell, ExactModel, FarModel, Model, Orbit, SeedExactModel, Vector3,
 };
@@ -96,18 +96,9 @@ fn the_out_of_plane_drift_follows_the_second_order_theory() {
 fn the_band_is_about_half_of_a_squared_over_r1() {
     // The largest |y| over 400 s, at the zeros of ẏ, against (8/(13√3) + 2/13) a²/r1.
     for a in [0.2, 0.5, 1.0] {
-        let start = CartesianState::upper_hemisphere(a, 0.0, 0.0, 0.0, 10.0).unwrap();
-        let hits = crossings(
-            &far(),
-            &start,
-            400.0,
-            |s| s.velocity.y,
-            Direction::Either,
-            None,
-            &Options::with_tolerance(1e-11).unwrap(),
-        )
-        .unwrap();
-        let widest = hits.iter().map(|s| s.position.y.abs()).fold(0.0, f64::max);
+        let widest =
+            out_of_plane_band_measured(&far(), a, 400.0, &Options::with_tolerance(1e-11).unwrap())
+                .unwrap();
         let theory = out_of_plane_band(10.0, a);
         assert!(rel(widest, theory, 0.0) < 0.03, "a = {a}: {widest} vs {theory}");
     }

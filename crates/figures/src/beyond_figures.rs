@@ -8,15 +8,15 @@ use crate::{Figure, csv, file_id, minus};
 use dumbbell::elliptic::in_plane_period;
 use dumbbell::floquet::{Band, instability_bands, monodromy};
 use dumbbell::inertial::simulate_inertial;
-use dumbbell::integrate::Direction;
 use dumbbell::libration::{
-    in_plane_minimum_tension, out_of_plane_band, out_of_plane_deviation, slack_amplitude,
+    in_plane_minimum_tension, out_of_plane_band, out_of_plane_band_measured,
+    out_of_plane_deviation, slack_amplitude,
 };
 use dumbbell::model::{EARTH_EQUATORIAL_RADIUS, EARTH_MASS};
 use dumbbell::periods::in_plane_period_measured;
 use dumbbell::poincare::{lyapunov_exponent, poincare_section, section_start};
 use dumbbell::scenarios::{seed_dumbbell, unit_orbit};
-use dumbbell::simulate::{Options, crossings, simulate};
+use dumbbell::simulate::{Options, simulate};
 use dumbbell::tension::tidal_tension;
 use dumbbell::{
     CartesianState, Dumbbell, ExactModel, FarModel, Model, Orbit, SeedExactModel, Vector3,
@@ -321,17 +321,7 @@ fn band() -> Result<Vec<Figure>> {
     let amplitudes = [0.1, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 7.0, 9.0];
     let mut numeric = vec![];
     for &a in &amplitudes {
-        let start = CartesianState::upper_hemisphere(a, 0.0, 0.0, 0.0, 10.0)?;
-        let hits = crossings(
-            &far(),
-            &start,
-            400.0,
-            |s| s.velocity.y,
-            Direction::Either,
-            None,
-            &options(1e-11),
-        )?;
-        numeric.push(hits.iter().map(|s| s.position.y.abs()).fold(0.0, f64::max));
+        numeric.push(out_of_plane_band_measured(&far(), a, 400.0, &options(1e-11))?);
     }
     let mut q =
         Plot::new((-1.1, 1.05), (-3.5, 1.2), "log₁₀ a [m]", "log₁₀ largest |y| over 400 s [m]");
