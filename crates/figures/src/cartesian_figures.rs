@@ -14,7 +14,7 @@ use dumbbell::scenarios::{
 use dumbbell::simulate::{Options, crossings, simulate};
 use dumbbell::spherical::{in_plane_libration_rate, out_of_plane_libration_rate};
 use dumbbell::tension::tidal_tension;
-use dumbbell::{CartesianState, FarModel, Sample};
+use dumbbell::{CartesianState, FarModel, Sample, SphericalBasis};
 use std::f64::consts::PI;
 
 /// Every figure integrates at this tolerance: far below what a plot can show.
@@ -344,29 +344,21 @@ fn kick_globe(samples: &[Sample]) -> Figure {
             sketch.path(run, plotters::style::RGBColor(0xA0, 0xA0, 0xA0), 1.0, false);
         }
     };
+    // Latitude and longitude circles, from the crate's own spherical unit vector r̂(θ, φ).
+    let on_sphere = |theta: f64, phi: f64| {
+        let p = r1 * SphericalBasis::at(theta, phi).r_hat;
+        [p.x, p.y, p.z]
+    };
+    let circle = |point: &dyn Fn(f64) -> [f64; 3]| -> Vec<[f64; 3]> {
+        (0..=120).map(|i| point(i as f64 * 2.0 * PI / 120.0)).collect()
+    };
     for k in 1..6 {
         let theta = k as f64 * PI / 6.0;
-        wire(
-            (0..=120)
-                .map(|i| {
-                    let p = i as f64 * 2.0 * PI / 120.0;
-                    [r1 * theta.sin() * p.cos(), r1 * theta.sin() * p.sin(), r1 * theta.cos()]
-                })
-                .collect(),
-            &mut sketch,
-        );
+        wire(circle(&|phi| on_sphere(theta, phi)), &mut sketch);
     }
     for k in 0..6 {
         let phi = k as f64 * PI / 6.0;
-        wire(
-            (0..=120)
-                .map(|i| {
-                    let t = i as f64 * 2.0 * PI / 120.0;
-                    [r1 * t.sin() * phi.cos(), r1 * t.sin() * phi.sin(), r1 * t.cos()]
-                })
-                .collect(),
-            &mut sketch,
-        );
+        wire(circle(&|theta| on_sphere(theta, phi)), &mut sketch);
     }
     let path: Vec<[f64; 3]> =
         shown.iter().map(|s| [s.position.x, s.position.y, s.position.z]).collect();
